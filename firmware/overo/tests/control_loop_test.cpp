@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "bench_scene.h"
 #include "hil_fixtures.h"
 #include "phormica/overo/control_loop.h"
 #include "phormica/overo/fake_clock.h"
@@ -314,6 +315,76 @@ TEST(ControlLoop, TheHilLogReplaysBitForBit) {
   EXPECT_EQ(steps, 60);
   EXPECT_TRUE(any_turn);        // the log exercised the random turns
   EXPECT_TRUE(any_transition);  // and the probabilistic transition
+}
+
+// A camera that hands out the same frame every step.
+class StillCamera final : public Camera {
+ public:
+  explicit StillCamera(std::vector<uint8_t> yuyv) : yuyv_(std::move(yuyv)) {}
+  Status capture(FrameView& out, int64_t) override {
+    out = FrameView{yuyv_.data(), yuyv_.size(), kFrameWidth, kFrameHeight, PixelFormat::kYuyv};
+    return Status::kOk;
+  }
+
+ private:
+  std::vector<uint8_t> yuyv_;
+};
+
+TEST(ControlLoop, CameraBlobsReachTheControllerAndFramesAreLoggedEveryNSteps) {
+  LoopConfig config;
+  config.log_camera_every = 2;
+  FakeClock clock{1'000'000'000};
+  ScriptedDspicLink link{clock};
+  const uint16_t far[8] = {};
+  link.sample = make_sample(far);
+  const CameraCalibration cal = default_camera_calibration();
+  // One magenta patch 10 cm ahead and one green 20 cm to the left.
+  testing::RgbImage img = testing::floor_image(cal);
+  testing::draw_disc(img, testing::point_for(cal, 0.0, 10.0), 4, testing::Rgb{230, 40, 220});
+  testing::draw_disc(img, testing::point_for(cal, 1.5708, 20.0), 4, testing::Rgb{40, 200, 60});
+  std::vector<uint8_t> yuyv(kMaxFramePixels * 2);
+  rgb_to_yuyv(img.pixels.data(), kFrameWidth, kFrameHeight, yuyv.data());
+  StillCamera camera(yuyv);
+  auto seg = std::make_unique<Segmenter>();
+  ASSERT_EQ(seg->configure(cal, kFrameWidth, kFrameHeight), Status::kOk);
+  MemoryLogger logger;
+  LoopDevices d;
+  d.link = &link;
+  d.camera = &camera;
+  d.segmenter = seg.get();
+  d.logger = &logger;
+  ControlLoop loop(d, config, clock);
+  // Go-to-colour green, omnidirectional: the green blob is on the left, so the robot turns left.
+  pfsm::Controller c = testing::one_state(pfsm::Behaviour::kGoToColour);
+  c.pfsm.states[0].colour = rm41::Colour::kGreen;
+  c.pfsm.states[0].fov = pfsm::Fov::kOmni;
+  pfsm::canonicalize(c);
+  const std::vector<uint8_t> blob = blob_of(c);
+  ASSERT_FALSE(blob.empty());
+  ASSERT_EQ(loop.install_controller(c, blob.data(), blob.size()), Status::kOk);
+  ASSERT_EQ(loop.request_start(), Status::kOk);
+  for (int i = 0; i < 4; ++i) {
+    loop.tick();
+    clock.advance_ns(100 * kNsPerMs);
+  }
+  const Telemetry t = loop.telemetry();
+  EXPECT_EQ(t.blob_counts[static_cast<uint8_t>(rm41::Colour::kMagenta)], 1);
+  EXPECT_EQ(t.blob_counts[static_cast<uint8_t>(rm41::Colour::kGreen)], 1);
+  EXPECT_LT(t.left_mps, t.right_mps);  // the green blob is on the left: turn towards it
+  const std::vector<uint8_t> log = logger.current();
+  HilReader reader(log.data(), log.size());
+  HilHeader h{};
+  ASSERT_EQ(reader.read_header(h).status, HilStatus::kOk);
+  auto s = std::make_unique<HilStep>();
+  for (uint32_t k = 0; k < 4; ++k) {
+    ASSERT_EQ(reader.next(*s).status, HilStatus::kOk);
+    EXPECT_EQ(s->blob_count, 2);
+    EXPECT_NE(s->input_flags & kHilCameraValid, 0);
+    ASSERT_EQ(s->has_camera, k % 2 == 0) << k;
+    if (s->has_camera) {
+      EXPECT_EQ(std::memcmp(s->camera.data, yuyv.data(), yuyv.size()), 0);
+    }
+  }
 }
 
 }  // namespace
