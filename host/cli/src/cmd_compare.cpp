@@ -19,6 +19,9 @@
 #include "phormica/compare/scenario.h"
 #include "phormica/design/backend.h"
 #include "phormica/design/method.h"
+#ifdef PHORMICA_HAVE_MPI
+#include "phormica/design/mpi_backend.h"
+#endif
 #include "phormica/sim/mission_io.h"
 
 namespace phormica::cli {
@@ -37,6 +40,7 @@ struct CompareArgs {
   unsigned threads = 0;
   std::string output;
   bool quiet = false;
+  bool mpi = false;
 };
 
 std::vector<std::string> split(const std::string& list) {
@@ -138,15 +142,9 @@ void print_ranks(const cmp::Results& r, const cmp::Analysis& a) {
                  a.by_design.ranks[j].upper);
 }
 
-void run_compare_command(const CompareArgs& a) {
-  const std::vector<cmp::Scenario> scenarios = scenarios_of(a.missions);
-  cmp::Options o;
-  o.methods = methods_of(a.methods);
-  o.designs = a.designs;
-  o.budget = a.budget;
-  o.eval_seeds = a.eval_seeds;
-  o.seed = a.seed;
-  d::ThreadPoolBackend backend(cmp::multiplexed(scenarios), a.threads);
+// The whole comparison on `backend` (under MPI: rank 0), then the report.
+void compare_on(d::Backend& backend, const CompareArgs& a,
+                const std::vector<cmp::Scenario>& scenarios, const cmp::Options& o) {
   ProgressLine line(a.quiet);
   cmp::Results results;
   try {
@@ -163,6 +161,31 @@ void run_compare_command(const CompareArgs& a) {
     print_ranks(results, analysis);
     std::fprintf(stderr, "%s/summary.md\n", a.output.c_str());
   }
+}
+
+void run_compare_command(const CompareArgs& a) {
+  const std::vector<cmp::Scenario> scenarios = scenarios_of(a.missions);
+  cmp::Options o;
+  o.methods = methods_of(a.methods);
+  o.designs = a.designs;
+  o.budget = a.budget;
+  o.eval_seeds = a.eval_seeds;
+  o.seed = a.seed;
+  if (!a.mpi) {
+    d::ThreadPoolBackend backend(cmp::multiplexed(scenarios), a.threads);
+    return compare_on(backend, a, scenarios, o);
+  }
+#ifdef PHORMICA_HAVE_MPI
+  // Every rank checked the arguments above; the workers only evaluate what rank 0 sends (a
+  // job's seed names its mission, compare::tag_seed), so the results are those of the threads.
+  d::MpiSession session(nullptr, nullptr);
+  d::MpiBackend backend(cmp::multiplexed(scenarios), a.threads);
+  if (!backend.coordinator()) return backend.serve();
+  compare_on(backend, a, scenarios, o);
+  backend.finish();
+#else
+  throw BadInput("--mpi: this phormica was built without MPI (install libopenmpi-dev)");
+#endif
 }
 
 }  // namespace
@@ -189,14 +212,17 @@ void register_compare_commands(CLI::App& app) {
   cmd->add_option("--seed,-s", a->seed,
                   "comparison seed: design and evaluation seeds derive from it")
       ->capture_default_str();
-  cmd->add_option("--threads,-j", a->threads, "evaluation threads; 0: all cores")
+  cmd->add_option("--threads,-j", a->threads,
+                  "evaluation threads (per rank with --mpi); 0: all cores")
       ->capture_default_str();
   cmd->add_option("--output,-o", a->output, "output folder (created if missing)")->required();
   cmd->add_flag("--quiet,-q", a->quiet, "no progress line");
+  cmd->add_flag("--mpi", a->mpi, "spread runs over MPI ranks (start under mpirun)");
   cmd->footer(
       "Example (the thesis' protocol, 10 designs x 100 000 runs per method and mission):\n"
       "  phormica compare --missions aggregation,decision_making,rendezvous_point,stop \\\n"
       "      --methods habanero,evopheromone,random-walk --designs 10 --budget 100000 -o cmp\n"
+      "On a cluster: mpirun -np 64 phormica compare --mpi ... (same results as on threads)\n"
       "Writes DIR/results.csv, designs.csv, usage.csv, controllers/, box-<mission>.png/.svg,\n"
       "ranks.png/.svg, usage.png/.svg and summary.md.");
   cmd->callback([a] { run_compare_command(*a); });

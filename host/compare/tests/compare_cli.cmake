@@ -1,0 +1,59 @@
+# `phormica compare` end to end on a tiny mission (4 robots, 3 s): the same comparison with 1 and
+# 2 threads and under mpirun with 2 ranks writes the same results (every score, every designed
+# controller), and bad input exits with status 2 naming the problem.
+# Arguments: -DPHORMICA=path -DMISSION=file -DOUT=dir [-DMPIEXEC=mpirun]
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+
+function(run name)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+                  TIMEOUT 600)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${name} failed (${rc}):\n${out}\n${err}")
+  endif()
+endfunction()
+
+set(common --missions ${MISSION} --methods habanero,evopheromone,random-walk --designs 2
+    --budget 1008 --eval-seeds 2 --seed 5 -q)
+run(threads-1 ${PHORMICA} compare ${common} -j 1 -o ${OUT}/t1)
+run(threads-2 ${PHORMICA} compare ${common} -j 2 -o ${OUT}/t2)
+set(runs t2)
+if(MPIEXEC)
+  # OpenMPI's own allocations would be reported by LeakSanitizer in sanitizer builds.
+  run(mpi-2 ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
+      ${MPIEXEC} --allow-run-as-root --oversubscribe -np 2
+      ${PHORMICA} compare --mpi ${common} -j 1 -o ${OUT}/m2)
+  list(APPEND runs m2)
+endif()
+
+file(READ ${OUT}/t1/results.csv reference)
+string(REGEX MATCHALL "\n" lines "${reference}")
+list(LENGTH lines n)
+# Header + 3 methods x 2 designs x 2 evaluation seeds.
+if(NOT n EQUAL 13)
+  message(FATAL_ERROR "results.csv has ${n} lines, expected 13:\n${reference}")
+endif()
+file(GLOB blobs RELATIVE ${OUT}/t1/controllers ${OUT}/t1/controllers/*.blob)
+list(LENGTH blobs nblobs)
+if(NOT nblobs EQUAL 6)
+  message(FATAL_ERROR "expected 6 designed controllers, found ${nblobs}: ${blobs}")
+endif()
+foreach(r ${runs})
+  file(READ ${OUT}/${r}/results.csv other)
+  if(NOT other STREQUAL reference)
+    message(FATAL_ERROR "${r}: results.csv differs from 1 thread:\n${other}\n--- vs ---\n${reference}")
+  endif()
+  foreach(b ${blobs})
+    file(SHA256 ${OUT}/t1/controllers/${b} h1)
+    file(SHA256 ${OUT}/${r}/controllers/${b} h2)
+    if(NOT h1 STREQUAL h2)
+      message(FATAL_ERROR "${r}: controllers/${b} differs from 1 thread")
+    endif()
+  endforeach()
+endforeach()
+
+execute_process(COMMAND ${PHORMICA} compare --missions ${MISSION} --methods habanero,annealing
+                -o ${OUT}/bad RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "unknown method \"annealing\"")
+  message(FATAL_ERROR "a bad method should exit with 2 and name it (${rc}): ${err}")
+endif()
