@@ -23,6 +23,7 @@
 #include "phormica/sim/evaluate.h"
 #include "phormica/sim/mission_io.h"
 #include "phormica/sim/render.h"
+#include "seeds.h"
 
 namespace phormica::cli {
 namespace {
@@ -108,37 +109,6 @@ std::vector<uint8_t> controller_blob(const std::string& path,
   return blob;
 }
 
-uint64_t parse_seed(const std::string& text, const std::string& whole) {
-  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos ||
-      text.size() > 19) {
-    throw BadInput(
-        fmt::format("--seeds {}: expected N, A..B or a comma-separated list of "
-                    "non-negative integers",
-                    whole));
-  }
-  return std::stoull(text);
-}
-
-// "7", "1..30", "1,5,9" (and mixes: "1..3,10").
-std::vector<uint64_t> parse_seeds(const std::string& spec) {
-  std::vector<uint64_t> seeds;
-  std::stringstream in(spec);
-  std::string part;
-  while (std::getline(in, part, ',')) {
-    size_t dots = part.find("..");
-    if (dots == std::string::npos) {
-      seeds.push_back(parse_seed(part, spec));
-      continue;
-    }
-    uint64_t a = parse_seed(part.substr(0, dots), spec),
-             b = parse_seed(part.substr(dots + 2), spec);
-    if (b < a || b - a >= 1000000) throw BadInput(fmt::format("--seeds {}: bad range", spec));
-    for (uint64_t s = a; s <= b; ++s) seeds.push_back(s);
-  }
-  if (seeds.empty()) throw BadInput("--seeds: no seed given");
-  return seeds;
-}
-
 // Quantile with linear interpolation between order statistics (R's type 7).
 double quantile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
@@ -155,6 +125,7 @@ struct SimulateArgs {
   double time_s = -1;
   int every = 1;
   bool no_noise = false;
+  bool cost = false;
 };
 
 std::vector<sim::Result> run_seeds(const std::shared_ptr<const sim::CompiledMission>& m,
@@ -208,23 +179,50 @@ void render_outputs(const sim::Mission& m, const std::vector<uint8_t>& blob, uin
   }
 }
 
+// What irace minimises (docs/design.md, "irace interop"): the score, negated when the mission
+// maximises. Printed alone, with every digit of the double, so irace ranks exactly what the
+// simulator computed.
+void print_cost(const sim::Mission& m, double score) {
+  double cost = m.goal == sim::Goal::kMaximise ? -score : score;
+  if (cost == 0) cost = 0;  // no "-0" for a maximised score of 0
+  fmt::print("{}\n", cost);
+}
+
+void check_simulate_args(const SimulateArgs& a, size_t seed_count) {
+  if (a.time_s >= 0 && a.render.empty()) throw BadInput("--time needs --render");
+  if (a.every < 1) throw BadInput("--every: expected at least 1");
+  if (!a.cost) return;
+  if (seed_count != 1) {
+    throw BadInput(fmt::format("--cost: expected exactly one seed, got {} from --seeds {}",
+                               seed_count, a.seeds));
+  }
+  if (!a.render.empty() || !a.video.empty()) {
+    throw BadInput("--cost prints one number; it cannot be combined with --render or --video");
+  }
+}
+
 void run_simulate(const SimulateArgs& a) {
   sim::Mission mission = mission_or_bad_input(a.mission);
   std::vector<uint8_t> blob = controller_blob(a.controller, a.tokens);
   std::vector<uint64_t> seeds = parse_seeds(a.seeds);
-  if (a.time_s >= 0 && a.render.empty()) throw BadInput("--time needs --render");
-  if (a.every < 1) throw BadInput("--every: expected at least 1");
+  check_simulate_args(a, seeds.size());
   int threads = a.threads > 0 ? a.threads : static_cast<int>(std::thread::hardware_concurrency());
   auto compiled = sim::compile(mission);
   std::vector<sim::Result> results =
       run_seeds(compiled, blob, seeds, std::max(threads, 1), !a.no_noise);
   std::vector<double> scores;
-  fmt::print("seed\tscore\n");
   for (size_t k = 0; k < seeds.size(); ++k) {
     if (results[k].status != sim::Status::kOk) {
       throw BadInput(
           fmt::format("{} seed {}: {}", mission.name, seeds[k], sim::describe(results[k].status)));
     }
+  }
+  if (a.cost) {
+    print_cost(mission, results[0].score);
+    return;
+  }
+  fmt::print("seed\tscore\n");
+  for (size_t k = 0; k < seeds.size(); ++k) {
     scores.push_back(results[k].score);
     fmt::print("{}\t{}\n", seeds[k], results[k].score);
   }
@@ -253,13 +251,18 @@ void register_sim_commands(CLI::App& app) {
   sim->add_option("--video", args->video, "Write the first seed's run as a video (.mp4 or .avi)");
   sim->add_option("--every", args->every, "Video: render every N-th step (default 1)");
   sim->add_flag("--no-noise", args->no_noise, "Switch off wheel, proximity and ground noise");
+  sim->add_flag("--cost", args->cost,
+                "Print only the cost irace minimises for the one seed: the score, negated "
+                "when the mission maximises");
   sim->add_option("tokens", args->tokens, "AutoMoDe description after --");
   sim->footer(
       "Examples:\n"
       "  phormica simulate --mission decision_making --controller dm.blob --seeds 1..30\n"
       "  phormica simulate -m stop -s 1..30 -- --nstates 1 --s0 0 --rwm0 50 --phe0 0\n"
       "  phormica simulate -m aggregation -c agg.txt --render frame.png --time 60 "
-      "--video run.mp4");
+      "--video run.mp4\n"
+      "  phormica simulate -m decision_making -s 7 --cost -- --nstates 1 --s0 0 --rwm0 50 "
+      "--phe0 0");
   sim->callback([args] { run_simulate(*args); });
 }
 
