@@ -10,6 +10,7 @@ add_library(phormica_design STATIC
   src/evopheromone.cpp
   src/grammar.cpp
   src/habanero.cpp
+  src/irace.cpp
   src/method.cpp
   src/race.cpp
   src/random_walk.cpp

@@ -38,6 +38,7 @@ void register_controller_commands(CLI::App& app);  // compile, decompile, show, 
 void register_compare_commands(CLI::App& app);     // compare
 void register_design_commands(CLI::App& app);      // design
 void register_flash_commands(CLI::App& app);       // flash-dspic
+void register_irace_commands(CLI::App& app);       // irace-export
 void register_sim_commands(CLI::App& app);         // missions, simulate
 void register_replay_commands(CLI::App& app);      // replay, hil-record
 void register_remote_commands(CLI::App& app);      // upload, start, stop, status, logs

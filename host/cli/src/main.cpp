@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   register_compare_commands(app);
   register_design_commands(app);
   register_flash_commands(app);
+  register_irace_commands(app);
   register_sim_commands(app);
   register_replay_commands(app);
   register_remote_commands(app);

@@ -5,6 +5,7 @@ phormica_test(NAME phormica_design_test
     design_test.cpp
     grammar_test.cpp
     habanero_test.cpp
+    irace_test.cpp
     race_test.cpp
     sampling_test.cpp
     stats_test.cpp
@@ -52,6 +53,22 @@ if(PHORMICA_TESTS AND PHORMICA_PLATFORM STREQUAL "host")
   add_test(NAME phormica_design_cli
     COMMAND ${CMAKE_COMMAND} ${_design_cli_args} -P ${CMAKE_CURRENT_SOURCE_DIR}/design_cli.cmake)
   set_tests_properties(phormica_design_cli PROPERTIES LABELS "unit;cli" TIMEOUT 600)
+endif()
+
+# `phormica irace-export` against the real irace 3.5: the target runner's cost and sign, irace's
+# minimum budget, and a small tuning whose best configuration becomes a blob (docs/design.md,
+# "irace interop"). Skipped, saying why, when R or the irace package is missing.
+if(PHORMICA_TESTS AND PHORMICA_PLATFORM STREQUAL "host")
+  set(_irace_cli_args -DPHORMICA=$<TARGET_FILE:phormica>
+      -DMISSION=${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_decision.json
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/irace_cli)
+  if(PHORMICA_RSCRIPT)
+    list(APPEND _irace_cli_args -DRSCRIPT=${PHORMICA_RSCRIPT})
+  endif()
+  add_test(NAME phormica_irace_cli
+    COMMAND ${CMAKE_COMMAND} ${_irace_cli_args} -P ${CMAKE_CURRENT_SOURCE_DIR}/irace_cli.cmake)
+  set_tests_properties(phormica_irace_cli PROPERTIES LABELS "unit;cli;irace" TIMEOUT 600
+    RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endif()
 
 # EvoPheromone, Random-Walk and the method dispatch (docs/compare.md).
