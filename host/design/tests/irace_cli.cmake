@@ -18,7 +18,7 @@ endif()
 execute_process(COMMAND ${RSCRIPT} -e "library(irace); cat(as.character(packageVersion('irace')))"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE version ERROR_QUIET)
 if(NOT rc EQUAL 0)
-  message(STATUS "SKIPPED: the R package irace is not installed (Debian r-cran-irace)")
+  message(STATUS "SKIPPED: ${RSCRIPT} cannot load the R package irace (Debian r-cran-irace)")
   return()
 endif()
 message(STATUS "irace ${version}")
