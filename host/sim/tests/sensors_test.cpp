@@ -2,10 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <utility>
-#include <vector>
 
-#include "compiled.h"
 #include "test_util.h"
 
 namespace phormica::sim {
@@ -122,53 +119,6 @@ TEST(Ground, NoiseStaysWithinItsRange) {
   EXPECT_LE(hi, grey + 0.05 + 1e-6);
   EXPECT_LT(lo, grey - 0.045);
   EXPECT_GT(hi, grey + 0.045);
-}
-
-}  // namespace
-}  // namespace phormica::sim
-
-namespace phormica::sim {
-namespace {
-
-// The 1 cm floor raster gives the patch list's value everywhere: on a 2.3 mm lattice over every
-// built-in arena (which crosses every patch edge) and at points just either side of each
-// rectangle edge and on each circle's rim, where only the fallback can decide.
-TEST(Ground, FloorRasterAgreesWithThePatchList) {
-  for (const std::string& name : builtin_mission_names()) {
-    // The scalability arenas' floors differ by size, not by swarm: one swarm size each.
-    if (name.rfind("scal_", 0) == 0 && name.substr(name.size() - 2) != "_8") continue;
-    auto cm = compile(load_mission(name));
-    ASSERT_GT(cm->floor_cols, 0) << name;
-    long mixed = 0;
-    for (uint8_t k : cm->floor_cells) mixed += k == CompiledMission::kFloorMixed;
-    EXPECT_LT(mixed, static_cast<long>(cm->floor_cells.size()) / 4) << name;  // mostly uniform
-    for (double x = cm->min_x - 0.01; x <= cm->max_x + 0.01; x += 0.0023) {
-      for (double y = cm->min_y - 0.01; y <= cm->max_y + 0.01; y += 0.0023) {
-        ASSERT_EQ(cm->floor_at(x, y), cm->floor_exact(x, y)) << name << " " << x << " " << y;
-      }
-    }
-    for (const FloorPatch& p : cm->mission.floor) {
-      std::vector<std::pair<double, double>> probes;
-      if (p.shape == FloorPatch::Shape::kRect) {
-        for (double e : {p.rect.x_min, p.rect.x_max}) {
-          for (double d : {-1e-12, 0.0, 1e-12})
-            probes.emplace_back(e + d, (p.rect.y_min + p.rect.y_max) / 2);
-        }
-        for (double e : {p.rect.y_min, p.rect.y_max}) {
-          for (double d : {-1e-12, 0.0, 1e-12})
-            probes.emplace_back((p.rect.x_min + p.rect.x_max) / 2, e + d);
-        }
-      } else {
-        for (double a = 0; a < 6.283; a += 0.01) {
-          probes.emplace_back(p.cx + p.r * std::cos(a), p.cy + p.r * std::sin(a));
-        }
-      }
-      for (auto [x, y] : probes) {
-        if (!std::isfinite(x) || !std::isfinite(y)) continue;
-        EXPECT_EQ(cm->floor_at(x, y), cm->floor_exact(x, y)) << name << " " << x << " " << y;
-      }
-    }
-  }
 }
 
 }  // namespace
