@@ -20,7 +20,6 @@
 #include <emmintrin.h>
 #endif
 
-#include "branchless.h"
 #include "world_state.h"
 
 namespace phormica::sim {
@@ -68,18 +67,15 @@ void shadows_of(const Occluders& o, Shadows& out) {
 }
 
 // The occluders whose shadow reaches the row at dy, with their x extents.
-// Branch-free compaction: whether an occluder's shadow reaches a row is a coin toss for the
-// branch predictor, so every occluder is written and the count advances only for those kept.
 void row_occluders(const Occluders& o, const Shadows& sh, float dy, Occluders& out) {
-  int n = 0;
+  out.count = 0;
   for (int k = 0; k < o.count; ++k) {
-    out.ux[n] = o.ux[k];
-    out.uy[n] = o.uy[k];
-    out.x0[n] = sh.x0[k];
-    out.x1[n] = sh.x1[k];
-    n += static_cast<int>(dy >= sh.y0[k]) & static_cast<int>(dy <= sh.y1[k]);
+    if (dy < sh.y0[k] || dy > sh.y1[k]) continue;
+    out.ux[out.count] = o.ux[k];
+    out.uy[out.count] = o.uy[k];
+    out.x0[out.count] = sh.x0[k];
+    out.x1[out.count++] = sh.x1[k];
   }
-  out.count = n;
 }
 
 // Whether any occluder's disc meets the 2D segment [t0 v, v] (v = target - camera).
@@ -242,12 +238,12 @@ struct Window {
 
 Window window(const World::State& s, int i) {
   const PheromoneGrid& g = s.cm->grid;
-  // Loose by 1 mm (and by rounding): cells beyond 30 cm fail the exact range test anyway.
-  const double reach = rm41::kBlobMaxDistanceCm / 100.0 + 1e-3, inv = 1 / g.spacing_m;
-  return Window{std::max(0, ceil_int((s.x[i] - reach - g.x0_m) * inv)),
-                std::min(g.cols - 1, floor_int((s.x[i] + reach - g.x0_m) * inv)),
-                std::max(0, ceil_int((s.y[i] - reach - g.y0_m) * inv)),
-                std::min(g.rows - 1, floor_int((s.y[i] + reach - g.y0_m) * inv))};
+  const double reach = rm41::kBlobMaxDistanceCm / 100.0 + 1e-3;
+  return Window{
+      std::max(0, static_cast<int>(std::ceil((s.x[i] - reach - g.x0_m) / g.spacing_m))),
+      std::min(g.cols - 1, static_cast<int>(std::floor((s.x[i] + reach - g.x0_m) / g.spacing_m))),
+      std::max(0, static_cast<int>(std::ceil((s.y[i] - reach - g.y0_m) / g.spacing_m))),
+      std::min(g.rows - 1, static_cast<int>(std::floor((s.y[i] + reach - g.y0_m) / g.spacing_m)))};
 }
 
 // Every visible pheromone cell within 4.5..30 cm of robot i, one set bit at a time (any arena).
@@ -316,8 +312,7 @@ __m128 nibble_mask(unsigned bits) {
 }
 
 // Lanes of `ok` whose segment [t0 v, v] meets an occluder's disc are cleared (hidden_by_robots).
-// `dx_lo`, `dx_hi`: the lanes' x range; occluders whose shadow misses it are masked out, not
-// skipped: a branch there would be mispredicted about as often as taken.
+// `dx_lo`, `dx_hi`: the lanes' x range; occluders whose shadow misses it are skipped.
 __m128 drop_hidden(__m128 ok, __m128 dx, float dx_lo, float dx_hi, float dy, __m128 d2,
                    const Occluders& occ) {
   const float t0 = static_cast<float>(kFloorT0);
@@ -325,8 +320,7 @@ __m128 drop_hidden(__m128 ok, __m128 dx, float dx_lo, float dx_hi, float dy, __m
   const __m128 t0d2 = _mm_mul_ps(t0v, d2), r2d2 = _mm_mul_ps(r2, d2);
   const __m128 ax = _mm_mul_ps(t0v, dx);
   for (int k = 0; k < occ.count; ++k) {
-    const __m128 reach = _mm_castsi128_ps(_mm_set1_epi32(
-        -(static_cast<int>(occ.x1[k] >= dx_lo) & static_cast<int>(occ.x0[k] <= dx_hi))));
+    if (occ.x1[k] < dx_lo || occ.x0[k] > dx_hi) continue;
     const float ux = occ.ux[k], uy = occ.uy[k];
     const __m128 uxv = _mm_set1_ps(ux), uyv = _mm_set1_ps(uy);
     __m128 dot = _mm_add_ps(_mm_mul_ps(uxv, dx), _mm_set1_ps(uy * dy));
@@ -341,7 +335,7 @@ __m128 drop_hidden(__m128 ok, __m128 dx, float dx_lo, float dx_hi, float dy, __m
     __m128 first = _mm_cmple_ps(dot, t0d2), last = _mm_cmpge_ps(dot, d2);
     __m128 rest = _mm_or_ps(_mm_and_ps(last, far_end), _mm_andnot_ps(last, middle));
     __m128 hit = _mm_or_ps(_mm_and_ps(first, near_end), _mm_andnot_ps(first, rest));
-    ok = _mm_andnot_ps(_mm_and_ps(_mm_and_ps(_mm_cmpgt_ps(dot, zero), hit), reach), ok);
+    ok = _mm_andnot_ps(_mm_and_ps(_mm_cmpgt_ps(dot, zero), hit), ok);
   }
   return ok;
 }
@@ -355,9 +349,9 @@ void lane_kernel(const float* dx4, float dy, __m128 act, const Occluders& occ, f
   __m128 ok =
       _mm_and_ps(act, _mm_cmpge_ps(dcm, _mm_set1_ps(static_cast<float>(rm41::kBlobMinDistanceCm))));
   ok = _mm_and_ps(ok, _mm_cmple_ps(dcm, _mm_set1_ps(static_cast<float>(rm41::kBlobMaxDistanceCm))));
-  // No early exit when no lane is left: that branch goes either way about as often, and a
-  // mispredicted branch costs more than finishing the four lanes.
+  if (_mm_movemask_ps(ok) == 0) return;
   ok = drop_hidden(ok, dx, dx4[0], std::max(dx4[3], dx4[0]), dy, d2, occ);
+  if (_mm_movemask_ps(ok) == 0) return;
   __m128 w = _mm_and_ps(
       ok, _mm_div_ps(_mm_set1_ps(1.0f), _mm_mul_ps(_mm_add_ps(dcm, _mm_set1_ps(1.0f)), d)));
   L.ox = _mm_add_ps(L.ox, _mm_mul_ps(w, dx));

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "branchless.h"
 #include "compiled.h"
 
 namespace phormica::sim {
@@ -100,77 +99,12 @@ void build_cells(CompiledMission& c) {
   }
 }
 
-// Whether patch p holds on the whole closed box [x0, x1] x [y0, y1]: 1 everywhere, 0 nowhere,
-// -1 partly. The box is widened by 1 nm, far more than any rounding of floor_at's cell index,
-// so a point that floor_at assigns to a cell is always inside the box that was classified.
-int coverage(const FloorPatch& p, double x0, double y0, double x1, double y1) {
-  const double e = 1e-9;
-  x0 -= e, y0 -= e, x1 += e, y1 += e;
-  if (p.shape == FloorPatch::Shape::kRect) {
-    const Zone& z = p.rect;
-    if (x0 >= z.x_min && x1 <= z.x_max && y0 >= z.y_min && y1 <= z.y_max) return 1;
-    if (x1 < z.x_min || x0 > z.x_max || y1 < z.y_min || y0 > z.y_max) return 0;
-    return -1;
-  }
-  double nx = std::clamp(p.cx, x0, x1) - p.cx, ny = std::clamp(p.cy, y0, y1) - p.cy;
-  double fx = std::max(std::fabs(x0 - p.cx), std::fabs(x1 - p.cx));
-  double fy = std::max(std::fabs(y0 - p.cy), std::fabs(y1 - p.cy));
-  if (fx * fx + fy * fy <= p.r * p.r) return 1;
-  if (nx * nx + ny * ny > p.r * p.r) return 0;
-  return -1;
-}
-
-void build_floor_raster(CompiledMission& c) {
-  const double h = CompiledMission::kFloorCellM;
-  c.floor_cols = c.floor_rows = 0;  // no raster: floor_at always asks the patch list
-  if (c.walls.empty() || c.max_x - c.min_x > 4096 * h || c.max_y - c.min_y > 4096 * h) return;
-  c.floor_x0 = c.min_x, c.floor_y0 = c.min_y;
-  c.floor_cols = std::max(1, static_cast<int>(std::ceil((c.max_x - c.min_x) / h)));
-  c.floor_rows = std::max(1, static_cast<int>(std::ceil((c.max_y - c.min_y) / h)));
-  c.floor_cells.assign(static_cast<size_t>(c.floor_cols) * c.floor_rows,
-                       CompiledMission::kFloorMixed);
-  for (int r = 0; r < c.floor_rows; ++r) {
-    for (int col = 0; col < c.floor_cols; ++col) {
-      const double x0 = c.floor_x0 + col * h, y0 = c.floor_y0 + r * h;
-      float v = c.mission.floor_value;
-      bool mixed = false;
-      for (const FloorPatch& p : c.mission.floor) {
-        int cover = coverage(p, x0, y0, x0 + h, y0 + h);
-        if (cover < 0) mixed = true;
-        if (cover > 0) v = p.value;
-      }
-      if (mixed) continue;
-      auto it = std::find(c.floor_palette.begin(), c.floor_palette.end(), v);
-      if (it == c.floor_palette.end()) {
-        if (c.floor_palette.size() >= CompiledMission::kFloorMixed) continue;
-        it = c.floor_palette.insert(it, v);
-      }
-      c.floor_cells[static_cast<size_t>(r) * c.floor_cols + col] =
-          static_cast<uint8_t>(it - c.floor_palette.begin());
-    }
-  }
-}
-
 }  // namespace
-
-float CompiledMission::floor_exact(double x, double y) const {
-  float v = mission.floor_value;
-  for (const FloorPatch& p : mission.floor) {
-    bool in = p.shape == FloorPatch::Shape::kRect
-                  ? p.rect.contains(x, y)
-                  : (x - p.cx) * (x - p.cx) + (y - p.cy) * (y - p.cy) <= p.r * p.r;
-    if (in) v = p.value;
-  }
-  return v;
-}
 
 void CompiledMission::walls_near(double x, double y, const uint16_t*& begin,
                                  const uint16_t*& end) const {
-  // Rounding may put a point on a cell edge in the neighbouring cell; every cell lists the
-  // walls within kWallReachM + half a diagonal of its centre, far more than needed, so either
-  // cell serves.
-  int col = floor_int((x - wall_grid_x0) * (1 / kWallCellM));
-  int row = floor_int((y - wall_grid_y0) * (1 / kWallCellM));
+  int col = static_cast<int>(std::floor((x - wall_grid_x0) / kWallCellM));
+  int row = static_cast<int>(std::floor((y - wall_grid_y0) / kWallCellM));
   col = std::clamp(col, 0, wall_grid_cols - 1);
   row = std::clamp(row, 0, wall_grid_rows - 1);
   size_t k = static_cast<size_t>(row) * wall_grid_cols + col;
@@ -211,7 +145,6 @@ std::shared_ptr<const CompiledMission> compile(const Mission& mission) {
   build_wall_grid(*c);
   c->grid = mission.arena.grid;
   build_cells(*c);
-  build_floor_raster(*c);
   return c;
 }
 

@@ -51,30 +51,8 @@ struct CompiledMission {
 
   double min_x = 0, min_y = 0, max_x = 0, max_y = 0;  // walls' bounding box
 
-  // Floor raster over the walls' bounding box, kFloorCellM cells: per cell the index into
-  // floor_palette of the value that holds on the whole closed cell, or kFloorMixed where a
-  // patch edge crosses it (then the patch list decides). Same values as floor_exact, cheaper.
-  static constexpr double kFloorCellM = 0.01;
-  static constexpr uint8_t kFloorMixed = 255;
-  double floor_x0 = 0, floor_y0 = 0;
-  int floor_cols = 0, floor_rows = 0;
-  std::vector<uint8_t> floor_cells;
-  std::vector<float> floor_palette;
-
   // Walls near point (x, y): [begin, end) into wall_cell_walls.
   void walls_near(double x, double y, const uint16_t*& begin, const uint16_t*& end) const;
-  // Floor grey level at (x, y): the last patch containing the point, else the base value.
-  float floor_exact(double x, double y) const;
-  // The same value through the raster.
-  float floor_at(double x, double y) const {
-    // A point within rounding of a cell edge may land in the neighbouring cell: the
-    // classification's 1 nm margin covers it.
-    const double u = (x - floor_x0) * (1 / kFloorCellM), v = (y - floor_y0) * (1 / kFloorCellM);
-    if (!(u >= 0 && v >= 0 && u < floor_cols && v < floor_rows)) return floor_exact(x, y);
-    const int col = static_cast<int>(u), row = static_cast<int>(v);  // >= 0: truncation floors
-    uint8_t k = floor_cells[static_cast<size_t>(row) * floor_cols + col];
-    return k == kFloorMixed ? floor_exact(x, y) : floor_palette[k];
-  }
   // Whether (x, y) is on the inner side of every outer wall's inner face.
   bool inside_outer(double x, double y) const;
 };

@@ -54,20 +54,15 @@ void pheromone_lay(World::State& s, double x, double y, double radius, int expir
   int r1 = std::min(g.rows - 1, static_cast<int>(std::floor((y + radius - g.y0_m) / g.spacing_m)));
   const double r2 = radius * radius;
   const int words = s.cm->words_per_row;
-  // Branch-free: whether a cell of the bounding square is within the radius is unpredictable.
   for (int r = r0; r <= r1; ++r) {
     double dy = s.cm->cell_y[r] - y;
-    int32_t* e = &s.phe.expiry[static_cast<size_t>(r) * g.cols];
-    uint64_t* mask = &s.phe.mask[static_cast<size_t>(r) * words];
-    bool any = false;
     for (int c = c0; c <= c1; ++c) {
       double dx = s.cm->cell_x[c] - x;
-      const bool in = !(dx * dx + dy * dy > r2);
-      e[c] = in ? expiry : e[c];
-      mask[c / 64] |= static_cast<uint64_t>(in) << (c % 64);
-      any |= in;
+      if (dx * dx + dy * dy > r2) continue;
+      s.phe.expiry[static_cast<size_t>(r) * g.cols + c] = expiry;
+      s.phe.mask[static_cast<size_t>(r) * words + c / 64] |= uint64_t{1} << (c % 64);
+      s.phe.row_min[r] = std::min(s.phe.row_min[r], expiry);
     }
-    if (any) s.phe.row_min[r] = std::min(s.phe.row_min[r], expiry);
   }
 }
 

@@ -35,23 +35,17 @@ void small_sincos(double x, double& s, double& c) {
   c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30 * (1 - x2 / 56 * (1 - x2 / 90))));
 }
 
-// All pairs, written branch-free (whether two robots are neighbours is unpredictable): every
-// candidate is stored and the count advances only for real neighbours.
 void add_neighbour_all_pairs(World::State& s) {
-  s.nb.resize(static_cast<size_t>(s.n) * s.n);
-  int* out = s.nb.data();
-  int count = 0;
+  s.nb.clear();
   const double r2 = kNeighbourM * kNeighbourM;
   for (int i = 0; i < s.n; ++i) {
-    s.nb_start[i] = count;
+    s.nb_start[i] = static_cast<int>(s.nb.size());
     for (int j = 0; j < s.n; ++j) {
       double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
-      out[count] = j;
-      count += static_cast<int>(j != i) & static_cast<int>(dx * dx + dy * dy < r2);
+      if (j != i && dx * dx + dy * dy < r2) s.nb.push_back(j);
     }
   }
-  s.nb_start[s.n] = count;
-  s.nb.resize(static_cast<size_t>(count));
+  s.nb_start[s.n] = static_cast<int>(s.nb.size());
 }
 
 void add_neighbour_grid(World::State& s) {
@@ -147,22 +141,16 @@ void build_neighbours(World::State& s) {
   } else {
     add_neighbour_grid(s);
   }
-  // Contact candidates, branch-free as above.
-  s.pair_a.resize(s.nb.size());
-  s.pair_b.resize(s.nb.size());
-  size_t pairs = 0;
+  s.pair_a.clear();
+  s.pair_b.clear();
   const double c2 = kContactCandidateM * kContactCandidateM;
   for (int i = 0; i < s.n; ++i) {
     for (int q = s.nb_start[i]; q < s.nb_start[i + 1]; ++q) {
       int j = s.nb[q];
       double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
-      s.pair_a[pairs] = i, s.pair_b[pairs] = j;
-      pairs +=
-          static_cast<size_t>(static_cast<int>(j > i) & static_cast<int>(dx * dx + dy * dy < c2));
+      if (j > i && dx * dx + dy * dy < c2) s.pair_a.push_back(i), s.pair_b.push_back(j);
     }
   }
-  s.pair_a.resize(pairs);
-  s.pair_b.resize(pairs);
 }
 
 void move_robots(World::State& s, const rm41::Outputs* outputs) {

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "branchless.h"
 #include "phormica/sim/rng.h"
 #include "world_state.h"
 
@@ -16,8 +15,6 @@ namespace {
 constexpr double kMiss = 1e9;
 // Obstacles farther than this from a robot centre cannot reach its rays.
 constexpr double kRayReachM = kProximityRingM + kProximityRangeM + kBodyRadiusM;
-constexpr double kWallRay2 =
-    (kProximityRingM + kProximityRangeM) * (kProximityRingM + kProximityRangeM);
 
 struct RayDirs {
   double c[rm41::kProximityCount], s[rm41::kProximityCount];
@@ -61,21 +58,31 @@ double ray_disc(double qx, double qy, double r, double ox, double oy, double ux,
                 double range) {
   double mx = ox - qx, my = oy - qy;
   double b = mx * ux + my * uy, c = mx * mx + my * my - r * r;
-  // Computed whole and selected (a robot in front of a ray is a coin toss for the branch
-  // predictor): inside the disc 0; pointing away, no real root or beyond range a miss.
+  if (c <= 0) return 0;  // the ray starts inside the disc
+  if (b > 0) return kMiss;
   double disc = b * b - c;
-  double t = -b - std::sqrt(at_least(disc, 0.0));
-  const bool miss = (b > 0) | (disc < 0) | (t > range);
-  return c <= 0 ? 0.0 : (miss ? kMiss : t);
+  if (disc < 0) return kMiss;
+  double t = -b - std::sqrt(disc);
+  return t <= range ? t : kMiss;
 }
 
-// Squared distance from a point to the rectangle (0 inside).
-double box_distance2(const WallBox& w, double x, double y) {
+double box_distance(const WallBox& w, double x, double y) {
   double dx = x - w.cx, dy = y - w.cy;
   double lx = std::fabs(dx * w.nx + dy * w.ny) - w.hx;
   double ly = std::fabs(dx * w.tx + dy * w.ty) - w.hy;
-  double ox = lx > 0.0 ? lx : 0.0, oy = ly > 0.0 ? ly : 0.0;
-  return ox * ox + oy * oy;
+  double ox = std::max(lx, 0.0), oy = std::max(ly, 0.0);
+  return std::sqrt(ox * ox + oy * oy);
+}
+
+float floor_value(const Mission& m, double x, double y) {
+  float v = m.floor_value;
+  for (const FloorPatch& p : m.floor) {
+    bool in = p.shape == FloorPatch::Shape::kRect
+                  ? p.rect.contains(x, y)
+                  : (x - p.cx) * (x - p.cx) + (y - p.cy) * (y - p.cy) <= p.r * p.r;
+    if (in) v = p.value;
+  }
+  return v;
 }
 
 void add_uniform_noise(const World::State& s, Stream stream, int robot, double range, float* v,
@@ -85,7 +92,7 @@ void add_uniform_noise(const World::State& s, Stream stream, int robot, double r
       derive_seed(s.seed, stream, static_cast<uint32_t>(robot), static_cast<uint32_t>(s.t + 1)));
   for (int k = 0; k < count; ++k) {
     double noisy = v[k] + range * (2 * rng.uniform() - 1);
-    v[k] = static_cast<float>(clamp_to(noisy, 0.0, 1.0));
+    v[k] = static_cast<float>(std::clamp(noisy, 0.0, 1.0));
   }
 }
 
@@ -98,7 +105,7 @@ double proximity_ray_angle(int k) {
 float proximity_reading(double d) {
   if (d > kProximityRangeM) return 0.0f;
   double v = 298.701 * d * d - 36.8961 * d + 1.08212;
-  return static_cast<float>(clamp_to(v, 0.0, 1.0));
+  return static_cast<float>(std::clamp(v, 0.0, 1.0));
 }
 
 void proximity(const World::State& s, int i, bool needed, float out[rm41::kProximityCount]) {
@@ -109,9 +116,7 @@ void proximity(const World::State& s, int i, bool needed, float out[rm41::kProxi
   uint16_t walls[64];  // the grid cell's walls that a ray can actually reach
   int wall_count = 0;
   for (const uint16_t* w = gb; w != ge && wall_count < 64; ++w) {
-    // A wall farther than ring + range cannot meet a ray. (Squared: a wall that rounding lets
-    // in at exactly that distance is met, if at all, at the ray's end, where the reading is 0.)
-    if (box_distance2(s.cm->walls[*w], s.x[i], s.y[i]) < kWallRay2) {
+    if (box_distance(s.cm->walls[*w], s.x[i], s.y[i]) < kProximityRingM + kProximityRangeM) {
       walls[wall_count++] = *w;
     }
   }
@@ -121,8 +126,7 @@ void proximity(const World::State& s, int i, bool needed, float out[rm41::kProxi
   for (int q = s.nb_start[i]; q < s.nb_start[i + 1] && near_count < 64; ++q) {
     int j = s.nb[q];
     double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
-    near[near_count] = j;  // kept when within reach (branch-free: unpredictable)
-    near_count += static_cast<int>(dx * dx + dy * dy < kRayReachM * kRayReachM);
+    if (dx * dx + dy * dy < kRayReachM * kRayReachM) near[near_count++] = j;
   }
   if (wb != we || near_count > 0) {
     const double c = s.hc[i], sn = s.hs[i];
@@ -131,7 +135,7 @@ void proximity(const World::State& s, int i, bool needed, float out[rm41::kProxi
       double ox = s.x[i] + kProximityRingM * ux, oy = s.y[i] + kProximityRingM * uy;
       double best = kMiss;
       for (const uint16_t* w = wb; w != we; ++w) {
-        best = at_most(best, ray_box(s.cm->walls[*w], ox, oy, ux, uy, kProximityRangeM));
+        best = std::min(best, ray_box(s.cm->walls[*w], ox, oy, ux, uy, kProximityRangeM));
       }
       for (int q = 0; q < near_count; ++q) {
         int j = near[q];
@@ -150,7 +154,7 @@ void ground(const World::State& s, int i, float out[rm41::kGroundCount]) {
   for (int k = 0; k < rm41::kGroundCount; ++k) {
     double wx = s.x[i] + c * kGroundSensorX[k] - sn * kGroundSensorY[k];
     double wy = s.y[i] + sn * kGroundSensorX[k] + c * kGroundSensorY[k];
-    out[k] = s.cm->floor_at(wx, wy);
+    out[k] = floor_value(s.cm->mission, wx, wy);
   }
   add_uniform_noise(s, Stream::kGround, i, s.cm->mission.noise.ground_range, out,
                     rm41::kGroundCount);
