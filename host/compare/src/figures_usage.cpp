@@ -71,6 +71,25 @@ void share_axis(Canvas& c, double left, double right, double top, double bottom)
   c.text({18, (top + bottom) / 2}, "share of robot-steps", vertical);
 }
 
+// A mission's name under its group; a name wider than the group's share of the axis is broken at
+// the space nearest its middle, so that neighbouring names never run into each other.
+void mission_label(Canvas& c, double x, double y, double room, const std::string& title) {
+  const plot::TextStyle style{12, Anchor::kMiddle, kInk, true};
+  const size_t mid = title.size() / 2;
+  size_t cut = std::string::npos;
+  for (size_t k = 0; k < title.size(); ++k) {
+    if (title[k] == ' ' && (cut == std::string::npos ||
+                            (k > mid ? k - mid : mid - k) < (cut > mid ? cut - mid : mid - cut)))
+      cut = k;
+  }
+  if (Canvas::text_width(title, style.size, true) + 8 <= room || cut == std::string::npos) {
+    c.text({x, y}, title, style);
+    return;
+  }
+  c.text({x, y}, title.substr(0, cut), style);
+  c.text({x, y + 15}, title.substr(cut + 1), style);
+}
+
 }  // namespace
 
 Canvas usage_plot(const Results& r) {
@@ -102,7 +121,7 @@ Canvas usage_plot(const Results& r) {
     const double all_x = x + static_cast<double>(designs) * (kBar + kGap) + 6;
     stacked_bar(c, all_x, kAllBar, bottom, top, mean);
     c.text({all_x + kAllBar / 2, bottom + 13}, "all", {8.5, Anchor::kMiddle, kMuted, true});
-    c.text({x + gw / 2, bottom + 32}, r.missions[m].title, {12, Anchor::kMiddle, kInk, true});
+    mission_label(c, x + gw / 2, bottom + 32, gw + kGroupGap, r.missions[m].title);
     x += gw + kGroupGap;
   }
   c.text({c.width() / 2, c.height() - 12},

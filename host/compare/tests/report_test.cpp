@@ -13,6 +13,7 @@
 
 #include "fake_scenario.h"
 #include "hand_results.h"
+#include "phormica/compare/figures.h"
 #include "phormica/design/stats.h"
 #include "phormica/pfsm/codec.h"
 #include "xml_check.h"
@@ -237,6 +238,35 @@ TEST(ReportSummary, HandResultsTables) {
   EXPECT_NE(md.find("| time | 1:02:05 |"), std::string::npos);  // 3725 s
   // Module usage: design d spends d / 10 exploring: mean over 0..5 = 25%.
   EXPECT_NE(md.find("| AGGREGATION | 25.0 | 75.0 | 0.0 |"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace phormica::compare
+
+namespace phormica::compare {
+namespace {
+
+// A mission name wider than its group of bars is broken in two lines at the space nearest its
+// middle; one that fits stays whole. With 6 designs a group is wide enough for "DECISION
+// MAKING"; with 2 designs it is not.
+TEST(Figures, UsagePlotBreaksMissionNamesWiderThanTheirGroup) {
+  Results wide = testing::hand_results();
+  const std::string wide_svg = figures::usage_plot(wide).svg();
+  EXPECT_NE(wide_svg.find(">DECISION MAKING</text>"), std::string::npos);
+
+  Results narrow = testing::hand_results();
+  narrow.options.designs = 2;
+  std::vector<DesignRecord> kept;
+  for (const DesignRecord& d : narrow.designs)
+    if (d.design < 2) kept.push_back(d);
+  narrow.designs = kept;
+  narrow.missions[0].title = "RENDEZVOUS POINT";
+  const std::string svg = figures::usage_plot(narrow).svg();
+  EXPECT_EQ(svg.find(">DECISION MAKING</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">DECISION</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">MAKING</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">RENDEZVOUS</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">POINT</text>"), std::string::npos);
 }
 
 }  // namespace
