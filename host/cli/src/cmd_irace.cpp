@@ -279,7 +279,8 @@ void register_irace_commands(CLI::App& app) {
       "Example:\n"
       "  phormica irace-export dm-irace --mission decision_making --budget 100000 "
       "--seeds 1..1000\n"
-      "  cd dm-irace && irace --scenario scenario.txt && ./best-controller\n"
+      "  cd dm-irace && Rscript -e 'irace::irace.cmdline()' --scenario scenario.txt\n"
+      "  ./best-controller\n"
       "irace 3.5 needs at least 1008 runs with its default 8 iterations, 54 with "
       "--iterations 1.\n"
       "Files and conventions: docs/design.md, \"irace interop\"");

@@ -29,19 +29,20 @@ uint64_t minimum_budget(size_t free_parameters, int iterations) {
 
 std::string scenario_file(const Scenario& s) {
   if (s.seed > kMaxSeed) throw std::invalid_argument("irace: the seed must be at most 2^31 - 1");
-  std::string text = "## irace 3.5 scenario: " + s.title +
-                     "\n"
-                     "## Run from this directory: irace --scenario scenario.txt\n"
-                     "## Relative paths are relative to this file's directory.\n"
-                     "parameterFile = \"./parameters.txt\"\n"
-                     "execDir = \"./\"\n"
-                     "targetRunner = \"./target-runner\"\n"
-                     "## Each line of instances.txt is a simulation seed, passed as it is.\n"
-                     "trainInstancesDir = \"\"\n"
-                     "trainInstancesFile = \"./instances.txt\"\n"
-                     "logFile = \"./irace.Rdata\"\n"
-                     "## The seed fixes the run: one evaluation per configuration and instance.\n"
-                     "deterministic = 1\n";
+  std::string text =
+      "## irace 3.5 scenario: " + s.title +
+      "\n"
+      "## Run: Rscript -e 'irace::irace.cmdline()' --scenario scenario.txt (README.md)\n"
+      "## Relative paths are relative to this file's directory.\n"
+      "parameterFile = \"./parameters.txt\"\n"
+      "execDir = \"./\"\n"
+      "targetRunner = \"./target-runner\"\n"
+      "## Each line of instances.txt is a simulation seed, passed as it is.\n"
+      "trainInstancesDir = \"\"\n"
+      "trainInstancesFile = \"./instances.txt\"\n"
+      "logFile = \"./irace.Rdata\"\n"
+      "## The seed fixes the run: one evaluation per configuration and instance.\n"
+      "deterministic = 1\n";
   text += "maxExperiments = " + std::to_string(s.budget) + "\n";
   text += "digits = " + std::to_string(s.digits) + "\n";
   if (s.iterations > 0) text += "nbIterations = " + std::to_string(s.iterations) + "\n";
