@@ -162,7 +162,7 @@ void move_robots(World::State& s, const rm41::Outputs* outputs) {
     if (!(vl == vl)) vl = 0;  // NaN from a broken controller: wheels stop
     if (!(vr == vr)) vr = 0;
     if (sigma > 0) {
-      Rng rng(derive_seed(s.seed, Stream::kWheels, static_cast<uint32_t>(i), step));
+      Rng rng(keyed_seed(s.key_wheels, static_cast<uint32_t>(i), step));
       double nl = rng.normal(), nr = rng.normal();
       vl += vl * sigma * nl;
       vr += vr * sigma * nr;

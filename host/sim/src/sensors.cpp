@@ -66,13 +66,18 @@ double ray_disc(double qx, double qy, double r, double ox, double oy, double ux,
   return t <= range ? t : kMiss;
 }
 
-double box_distance(const WallBox& w, double x, double y) {
+double box_distance2(const WallBox& w, double x, double y) {
   double dx = x - w.cx, dy = y - w.cy;
   double lx = std::fabs(dx * w.nx + dy * w.ny) - w.hx;
   double ly = std::fabs(dx * w.tx + dy * w.ty) - w.hy;
   double ox = std::max(lx, 0.0), oy = std::max(ly, 0.0);
-  return std::sqrt(ox * ox + oy * oy);
+  return ox * ox + oy * oy;
 }
+
+// Walls are kept for the rays when closer than this squared distance. A little beyond the
+// rays' reach: a wall kept in vain is missed by every ray (a hit at exactly 0.05 m reads 0).
+constexpr double kWallKeep2 =
+    (kProximityRingM + kProximityRangeM) * (kProximityRingM + kProximityRangeM) * (1 + 1e-9);
 
 float floor_value(const Mission& m, double x, double y) {
   float v = m.floor_value;
@@ -85,11 +90,10 @@ float floor_value(const Mission& m, double x, double y) {
   return v;
 }
 
-void add_uniform_noise(const World::State& s, Stream stream, int robot, double range, float* v,
-                       int count) {
+void add_uniform_noise(const World::State& s, uint64_t stream_key, int robot, double range,
+                       float* v, int count) {
   if (!s.noise || range <= 0) return;
-  Rng rng(
-      derive_seed(s.seed, stream, static_cast<uint32_t>(robot), static_cast<uint32_t>(s.t + 1)));
+  Rng rng(keyed_seed(stream_key, static_cast<uint32_t>(robot), static_cast<uint32_t>(s.t + 1)));
   for (int k = 0; k < count; ++k) {
     double noisy = v[k] + range * (2 * rng.uniform() - 1);
     v[k] = static_cast<float>(std::clamp(noisy, 0.0, 1.0));
@@ -116,7 +120,7 @@ void proximity(const World::State& s, int i, bool needed, float out[rm41::kProxi
   uint16_t walls[64];  // the grid cell's walls that a ray can actually reach
   int wall_count = 0;
   for (const uint16_t* w = gb; w != ge && wall_count < 64; ++w) {
-    if (box_distance(s.cm->walls[*w], s.x[i], s.y[i]) < kProximityRingM + kProximityRangeM) {
+    if (box_distance2(s.cm->walls[*w], s.x[i], s.y[i]) < kWallKeep2) {
       walls[wall_count++] = *w;
     }
   }
@@ -145,7 +149,7 @@ void proximity(const World::State& s, int i, bool needed, float out[rm41::kProxi
       out[k] = proximity_reading(best);
     }
   }
-  add_uniform_noise(s, Stream::kProximity, i, s.cm->mission.noise.proximity_range, out,
+  add_uniform_noise(s, s.key_proximity, i, s.cm->mission.noise.proximity_range, out,
                     rm41::kProximityCount);
 }
 
@@ -156,7 +160,7 @@ void ground(const World::State& s, int i, float out[rm41::kGroundCount]) {
     double wy = s.y[i] + sn * kGroundSensorX[k] + c * kGroundSensorY[k];
     out[k] = floor_value(s.cm->mission, wx, wy);
   }
-  add_uniform_noise(s, Stream::kGround, i, s.cm->mission.noise.ground_range, out,
+  add_uniform_noise(s, s.key_ground, i, s.cm->mission.noise.ground_range, out,
                     rm41::kGroundCount);
 }
 

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "phormica/rm41/derive.h"
+#include "phormica/sim/rng.h"
 #include "world_state.h"
 
 namespace phormica::sim {
@@ -14,6 +15,9 @@ World::World(std::shared_ptr<const CompiledMission> mission, uint64_t seed, Worl
   s.owner = std::move(mission);
   s.cm = s.owner.get();
   s.seed = seed;
+  s.key_wheels = stream_key(seed, Stream::kWheels);
+  s.key_proximity = stream_key(seed, Stream::kProximity);
+  s.key_ground = stream_key(seed, Stream::kGround);
   s.noise = options.noise;
   s.n = s.cm->mission.robots;
   size_t n = static_cast<size_t>(s.n);

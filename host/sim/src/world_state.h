@@ -38,6 +38,7 @@ struct World::State {
   std::shared_ptr<const CompiledMission> owner;
   const CompiledMission* cm = nullptr;
   uint64_t seed = 0;
+  uint64_t key_wheels = 0, key_proximity = 0, key_ground = 0;  // stream_key(seed, ...)
   bool noise = true;
   int n = 0;
   int t = 0;  // completed steps

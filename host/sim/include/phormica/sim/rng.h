@@ -33,10 +33,16 @@ constexpr uint64_t mix64(uint64_t z) {
   return z ^ (z >> 31);
 }
 
-// The key of one stream: independent for every (seed, stream, index, step).
+// The key of one stream: independent for every (seed, stream, index, step). It is computed in
+// two halves, the first depending on (seed, stream) only, so that a run mixes it once.
+constexpr uint64_t stream_key(uint64_t seed, Stream stream) {
+  return mix64(seed + 0x9E3779B97F4A7C15ull * (1 + static_cast<uint64_t>(stream)));
+}
+constexpr uint64_t keyed_seed(uint64_t stream_key, uint32_t index, uint32_t step) {
+  return mix64(stream_key ^ ((static_cast<uint64_t>(index) << 32) | step));
+}
 constexpr uint64_t derive_seed(uint64_t seed, Stream stream, uint32_t index, uint32_t step) {
-  uint64_t k = mix64(seed + 0x9E3779B97F4A7C15ull * (1 + static_cast<uint64_t>(stream)));
-  return mix64(k ^ ((static_cast<uint64_t>(index) << 32) | step));
+  return keyed_seed(stream_key(seed, stream), index, step);
 }
 
 class Rng {
