@@ -16,8 +16,9 @@
 // Both share the offset, distance and visibility code, so they agree on which blobs count.
 #include <algorithm>
 #include <cmath>
-#if defined(__SSE2__)
-#include <emmintrin.h>
+#include <atomic>
+#if defined(__x86_64__) && defined(__SSE2__)
+#include <immintrin.h>
 #endif
 
 #include "world_state.h"
@@ -284,13 +285,23 @@ void summarise_cells_sparse(const World::State& s, int i, const Occluders& occ, 
   }
 }
 
-// Dense variant for arenas without interior walls (x86-64: SSE2 is part of the ABI): 4
-// neighbouring cells of a row at a time. Each lane does exactly the scalar arithmetic of the
-// sparse variant (same range, occlusion and weight expressions, IEEE sqrt and division, no
-// contraction), so both agree on which cells count; the sums are kept per lane (lane = column
-// offset mod 4 in the window) and added in lane order at the end.
-#if defined(__SSE2__)
+// Dense variant for arenas without interior walls (x86-64, where SSE2 is part of the ABI): 8
+// neighbouring cells of a row at a time (camera_rows.inc). Each lane does exactly the scalar
+// arithmetic of the sparse variant (same range, occlusion and weight expressions, IEEE sqrt and
+// division, no contraction), so both agree on which cells count; the sums are kept per lane
+// (lane = column offset mod 8 in the window) and added in lane order at the end. The AVX2 build
+// of the kernel is taken when the processor has it; it gives the same bits as the baseline one.
+#if defined(__x86_64__) && defined(__SSE2__)
 constexpr int kMaxWindowCols = 64;
+constexpr int kLanes = 8;
+
+typedef float F8 __attribute__((vector_size(32)));
+typedef int32_t I8 __attribute__((vector_size(32)));
+
+struct Lanes8 {
+  F8 ox{}, oy{}, nx{}, ny{};
+  I8 no{}, nn{};
+};
 
 // Bits [c0, c0 + n) of a row's mask words (n <= 64).
 inline uint64_t window_bits(const uint64_t* words, int words_per_row, int c0, int n) {
@@ -300,82 +311,72 @@ inline uint64_t window_bits(const uint64_t* words, int words_per_row, int c0, in
   return n < 64 ? v & ((uint64_t{1} << n) - 1) : v;
 }
 
-struct Lanes4 {
-  __m128 ox = _mm_setzero_ps(), oy = _mm_setzero_ps(), nx = _mm_setzero_ps(), ny = _mm_setzero_ps();
-  __m128i no = _mm_setzero_si128(), nn = _mm_setzero_si128();
-};
+// Baseline kernel: every 8-lane operation on two SSE registers.
+inline void sqrt8_sse(F8& out, const F8& in) {
+  __m128 h[2];
+  __builtin_memcpy(h, &in, sizeof h);
+  h[0] = _mm_sqrt_ps(h[0]), h[1] = _mm_sqrt_ps(h[1]);
+  __builtin_memcpy(&out, h, sizeof h);
+}
+inline bool any8_sse(const I8& m) {
+  __m128i h[2];
+  __builtin_memcpy(h, &m, sizeof h);
+  return _mm_movemask_epi8(_mm_or_si128(h[0], h[1])) != 0;
+}
+#define CAMERA_ROWS_NAME rows_baseline
+#define CAMERA_SQRT8(out, in) sqrt8_sse(out, in)
+#define CAMERA_ANY8(m) any8_sse(m)
+#include "camera_rows.inc"
+#undef CAMERA_ROWS_NAME
+#undef CAMERA_SQRT8
+#undef CAMERA_ANY8
 
-__m128 nibble_mask(unsigned bits) {
-  return _mm_castsi128_ps(
-      _mm_set_epi32(-static_cast<int>(bits >> 3 & 1), -static_cast<int>(bits >> 2 & 1),
-                    -static_cast<int>(bits >> 1 & 1), -static_cast<int>(bits & 1)));
+#pragma GCC push_options
+#pragma GCC target("avx2")  // not "fma": no fused operations, the same roundings as baseline
+inline void sqrt8_avx(F8& out, const F8& in) {
+  out = _mm256_sqrt_ps(in);
+}
+inline bool any8_avx(const I8& m) {
+  return _mm256_movemask_ps(reinterpret_cast<__m256>(m)) != 0;
+}
+#define CAMERA_ROWS_NAME rows_avx2
+#define CAMERA_SQRT8(out, in) sqrt8_avx(out, in)
+#define CAMERA_ANY8(m) any8_avx(m)
+#include "camera_rows.inc"
+#undef CAMERA_ROWS_NAME
+#undef CAMERA_SQRT8
+#undef CAMERA_ANY8
+void rows_avx2_entry(const float* dxs, float dy, uint64_t bits, const Occluders& near, float c,
+                     float sn, Lanes8& acc) {
+  rows_avx2(dxs, dy, bits, near, c, sn, acc);
+}
+#pragma GCC pop_options
+
+void rows_baseline_entry(const float* dxs, float dy, uint64_t bits, const Occluders& near, float c,
+                         float sn, Lanes8& acc) {
+  rows_baseline(dxs, dy, bits, near, c, sn, acc);
 }
 
-// Lanes of `ok` whose segment [t0 v, v] meets an occluder's disc are cleared (hidden_by_robots).
-// `dx_lo`, `dx_hi`: the lanes' x range; occluders whose shadow misses it are skipped.
-__m128 drop_hidden(__m128 ok, __m128 dx, float dx_lo, float dx_hi, float dy, __m128 d2,
-                   const Occluders& occ) {
-  const float t0 = static_cast<float>(kFloorT0);
-  const __m128 r2 = _mm_set1_ps(kRadius2), t0v = _mm_set1_ps(t0), zero = _mm_setzero_ps();
-  const __m128 t0d2 = _mm_mul_ps(t0v, d2), r2d2 = _mm_mul_ps(r2, d2);
-  const __m128 ax = _mm_mul_ps(t0v, dx);
-  for (int k = 0; k < occ.count; ++k) {
-    if (occ.x1[k] < dx_lo || occ.x0[k] > dx_hi) continue;
-    const float ux = occ.ux[k], uy = occ.uy[k];
-    const __m128 uxv = _mm_set1_ps(ux), uyv = _mm_set1_ps(uy);
-    __m128 dot = _mm_add_ps(_mm_mul_ps(uxv, dx), _mm_set1_ps(uy * dy));
-    __m128 ex = _mm_sub_ps(ax, uxv);
-    float ey = t0 * dy - uy;
-    __m128 near_end = _mm_cmplt_ps(_mm_add_ps(_mm_mul_ps(ex, ex), _mm_set1_ps(ey * ey)), r2);
-    __m128 fx = _mm_sub_ps(dx, uxv);
-    float fy = dy - uy;
-    __m128 far_end = _mm_cmplt_ps(_mm_add_ps(_mm_mul_ps(fx, fx), _mm_set1_ps(fy * fy)), r2);
-    __m128 cross = _mm_sub_ps(_mm_set1_ps(ux * dy), _mm_mul_ps(uyv, dx));
-    __m128 middle = _mm_cmplt_ps(_mm_mul_ps(cross, cross), r2d2);
-    __m128 first = _mm_cmple_ps(dot, t0d2), last = _mm_cmpge_ps(dot, d2);
-    __m128 rest = _mm_or_ps(_mm_and_ps(last, far_end), _mm_andnot_ps(last, middle));
-    __m128 hit = _mm_or_ps(_mm_and_ps(first, near_end), _mm_andnot_ps(first, rest));
-    ok = _mm_andnot_ps(_mm_and_ps(_mm_cmpgt_ps(dot, zero), hit), ok);
-  }
-  return ok;
+using RowsFn = void (*)(const float*, float, uint64_t, const Occluders&, float, float, Lanes8&);
+
+RowsFn pick_rows(CameraKernel k) {
+  if (k == CameraKernel::kBaseline) return rows_baseline_entry;
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") ? rows_avx2_entry : rows_baseline_entry;
 }
 
-void lane_kernel(const float* dx4, float dy, __m128 act, const Occluders& occ, float c, float sn,
-                 Lanes4& L) {
-  const __m128 dx = _mm_load_ps(dx4);
-  const __m128 dyv = _mm_set1_ps(dy);
-  __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_set1_ps(dy * dy));
-  __m128 d = _mm_sqrt_ps(d2), dcm = _mm_mul_ps(d, _mm_set1_ps(100.0f));
-  __m128 ok =
-      _mm_and_ps(act, _mm_cmpge_ps(dcm, _mm_set1_ps(static_cast<float>(rm41::kBlobMinDistanceCm))));
-  ok = _mm_and_ps(ok, _mm_cmple_ps(dcm, _mm_set1_ps(static_cast<float>(rm41::kBlobMaxDistanceCm))));
-  if (_mm_movemask_ps(ok) == 0) return;
-  ok = drop_hidden(ok, dx, dx4[0], std::max(dx4[3], dx4[0]), dy, d2, occ);
-  if (_mm_movemask_ps(ok) == 0) return;
-  __m128 w = _mm_and_ps(
-      ok, _mm_div_ps(_mm_set1_ps(1.0f), _mm_mul_ps(_mm_add_ps(dcm, _mm_set1_ps(1.0f)), d)));
-  L.ox = _mm_add_ps(L.ox, _mm_mul_ps(w, dx));
-  L.oy = _mm_add_ps(L.oy, _mm_mul_ps(w, dyv));
-  L.no = _mm_sub_epi32(L.no, _mm_castps_si128(ok));
-  __m128 cv = _mm_set1_ps(c), sv = _mm_set1_ps(sn);
-  __m128 xr = _mm_add_ps(_mm_mul_ps(dx, cv), _mm_set1_ps(dy * sn));
-  __m128 yr = _mm_sub_ps(_mm_set1_ps(dy * c), _mm_mul_ps(dx, sv));
-  __m128 abs_yr = _mm_andnot_ps(_mm_set1_ps(-0.0f), yr);
-  __m128 nar = _mm_and_ps(ok, _mm_cmpgt_ps(xr, _mm_setzero_ps()));
-  nar = _mm_and_ps(nar, _mm_cmple_ps(abs_yr, _mm_mul_ps(_mm_set1_ps(kTanNarrow), xr)));
-  __m128 wn = _mm_and_ps(w, nar);
-  L.nx = _mm_add_ps(L.nx, _mm_mul_ps(wn, xr));
-  L.ny = _mm_add_ps(L.ny, _mm_mul_ps(wn, yr));
-  L.nn = _mm_sub_epi32(L.nn, _mm_castps_si128(nar));
+std::atomic<RowsFn>& rows_fn() {
+  static std::atomic<RowsFn> fn{pick_rows(CameraKernel::kBest)};
+  return fn;
 }
 
-void add_lanes(const Lanes4& L, Acc& a) {
-  alignas(16) float ox[4], oy[4], nx[4], ny[4];
-  alignas(16) int32_t no[4], nn[4];
-  _mm_store_ps(ox, L.ox), _mm_store_ps(oy, L.oy), _mm_store_ps(nx, L.nx), _mm_store_ps(ny, L.ny);
-  _mm_store_si128(reinterpret_cast<__m128i*>(no), L.no);
-  _mm_store_si128(reinterpret_cast<__m128i*>(nn), L.nn);
-  for (int l = 0; l < 4; ++l) {
+void add_lanes(const Lanes8& L, Acc& a) {
+  float ox[kLanes], oy[kLanes], nx[kLanes], ny[kLanes];
+  int32_t no[kLanes], nn[kLanes];
+  __builtin_memcpy(ox, &L.ox, sizeof ox), __builtin_memcpy(oy, &L.oy, sizeof oy);
+  __builtin_memcpy(nx, &L.nx, sizeof nx), __builtin_memcpy(ny, &L.ny, sizeof ny);
+  __builtin_memcpy(no, &L.no, sizeof no), __builtin_memcpy(nn, &L.nn, sizeof nn);
+  for (int l = 0; l < kLanes; ++l) {
     a.ox += ox[l], a.oy += oy[l], a.nx += nx[l], a.ny += ny[l];
     a.n_omni = static_cast<uint16_t>(a.n_omni + no[l]);
     a.n_narrow = static_cast<uint16_t>(a.n_narrow + nn[l]);
@@ -399,14 +400,15 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
                            float c, float sn, const Mode& mode, Acc& a) {
   const CompiledMission& m = *s.cm;
   const int n = win.c1 - win.c0 + 1, wpr = m.words_per_row;
-  alignas(16) float dxs[kMaxWindowCols + 4];
-  for (int k = 0; k < n + 3 - (n + 3) % 4; ++k) {
+  alignas(32) float dxs[kMaxWindowCols + kLanes];
+  for (int k = 0; k < (n + kLanes - 1) / kLanes * kLanes; ++k) {
     dxs[k] = k < n ? static_cast<float>(m.cell_x[win.c0 + k] - s.x[i]) : 1.0f;  // 1 m: out
   }
   Shadows shadows;
   shadows_of(occ, shadows);
   Occluders near;
-  Lanes4 L;
+  Lanes8 L;
+  const RowsFn rows = rows_fn().load(std::memory_order_relaxed);
   for (int r = win.r0; r <= win.r1; ++r) {
     const size_t row = static_cast<size_t>(r) * wpr;
     uint64_t bits = window_bits(&s.phe.mask[row], wpr, win.c0, n);
@@ -415,12 +417,7 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
     if (outside != 0 && (bits = drop_walled(s, i, win.c0, r, bits, outside)) == 0) continue;
     const float dy = static_cast<float>(m.cell_y[r] - s.y[i]);
     row_occluders(occ, shadows, dy, near);
-    while (bits) {
-      const int g = __builtin_ctzll(bits) / 4;
-      const unsigned nib = static_cast<unsigned>(bits >> (4 * g) & 0xF);
-      bits &= ~(uint64_t{0xF} << (4 * g));
-      lane_kernel(dxs + 4 * g, dy, nibble_mask(nib), near, c, sn, L);
-    }
+    rows(dxs, dy, bits, near, c, sn, L);
     if (!mode.full) {
       Acc partial;
       add_lanes(L, partial);
@@ -475,6 +472,15 @@ void camera_summary(const World::State& s, int i, const Needs& needs,
     if (k == kMagenta && !mode.done(a)) summarise_cells(s, i, occ, c, sn, mode, a);
     finish(a, mode, c, sn, out[k]);
   }
+}
+
+bool set_camera_kernel(CameraKernel kernel) {
+#if defined(__x86_64__) && defined(__SSE2__)
+  rows_fn().store(pick_rows(kernel), std::memory_order_relaxed);
+  return true;
+#else
+  return kernel == CameraKernel::kBest;  // one scalar scan only
+#endif
 }
 
 uint16_t camera_blobs(const World::State& s, int i, rm41::Blob* out, uint16_t capacity) {

@@ -81,6 +81,11 @@ void ground(const World::State& s, int robot, float out[rm41::kGroundCount]);
 void camera_summary(const World::State& s, int robot, const Needs& needs,
                     rm41::ColourSummary out[rm41::kColourCount]);
 uint16_t camera_blobs(const World::State& s, int robot, rm41::Blob* out, uint16_t capacity);
+// The dense pheromone scan's kernel: the best the processor has (AVX2 on x86-64 when present)
+// or the baseline one. Both give the same bits; tests compare them. Process-wide; returns
+// whether the kernel asked for is the one now in use (kBest always is).
+enum class CameraKernel { kBest, kBaseline };
+bool set_camera_kernel(CameraKernel kernel);
 void score_step(World::State& s);
 
 }  // namespace phormica::sim

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "compiled.h"
 #include "phormica/rm41/derive.h"
 #include "phormica/sim/rng.h"
 #include "test_util.h"
+#include "world_state.h"
 
 namespace phormica::sim {
 namespace {
@@ -162,6 +164,39 @@ TEST(Camera, FastSummaryEqualsTheBlobListSummary) {
       }
     }
   }
+}
+
+// The dense scan's kernels (AVX2 where the processor has it, the SSE2 baseline) give the same
+// bits, so a run's result does not depend on the machine. Without AVX2 both are the baseline.
+TEST(Camera, DenseKernelsGiveTheSameBits) {
+  struct Restore {
+    ~Restore() { set_camera_kernel(CameraKernel::kBest); }
+  } restore;
+  int compared = 0;
+  for (const char* name : {"decision_making", "scal_stop_s_22", "scal_stop_m_22"}) {
+    SCOPED_TRACE(name);
+    auto cm = test::builtin(name);
+    for (uint64_t seed = 1; seed <= 20; ++seed) {
+      World w(cm, seed);
+      Rng rng(seed * 7919);
+      for (int k = 0; k < 150; ++k) {
+        w.lay_pheromone_at(rng.uniform(cm->min_x, cm->max_x), rng.uniform(cm->min_y, cm->max_y),
+                           0.045);
+      }
+      w.begin_step();
+      for (int i = 0; i < w.robots(); ++i) {
+        rm41::Perception best{}, base{};
+        ASSERT_TRUE(set_camera_kernel(CameraKernel::kBest));
+        w.perceive(i, Needs{}, best);
+        if (!set_camera_kernel(CameraKernel::kBaseline)) GTEST_SKIP() << "one kernel only";
+        w.perceive(i, Needs{}, base);
+        const auto &a = best.colours[kMagenta], &b = base.colours[kMagenta];
+        EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "robot " << i << " seed " << seed;
+        compared += a.count_omni > 0;
+      }
+    }
+  }
+  EXPECT_GT(compared, 500);  // the scenes do exercise the scan
 }
 
 }  // namespace

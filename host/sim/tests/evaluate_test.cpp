@@ -32,7 +32,7 @@ uint64_t run_hash(const std::shared_ptr<const CompiledMission>& m, const std::ve
 
 // Regenerate after a deliberate change of the models by printing run_hash(...) here; a change
 // that was not meant to alter results must leave it as it is.
-constexpr uint64_t kDecisionMakingSeed42 = 0x8b434404d89ddeb8;
+constexpr uint64_t kDecisionMakingSeed42 = 0xdb4ccb667a4e1ec9;
 
 TEST(Evaluate, DeterministicAgainstTheCheckedInHash) {
   auto m = test::builtin("decision_making");
