@@ -15,8 +15,8 @@
 // Blob path (camera_blobs): the full blob list of the camera square, for logs and replay.
 // Both share the offset, distance and visibility code, so they agree on which blobs count.
 #include <algorithm>
-#include <cmath>
 #include <atomic>
+#include <cmath>
 #if defined(__x86_64__) && defined(__SSE2__)
 #include <immintrin.h>
 #endif

@@ -160,8 +160,7 @@ void ground(const World::State& s, int i, float out[rm41::kGroundCount]) {
     double wy = s.y[i] + sn * kGroundSensorX[k] + c * kGroundSensorY[k];
     out[k] = floor_value(s.cm->mission, wx, wy);
   }
-  add_uniform_noise(s, s.key_ground, i, s.cm->mission.noise.ground_range, out,
-                    rm41::kGroundCount);
+  add_uniform_noise(s, s.key_ground, i, s.cm->mission.noise.ground_range, out, rm41::kGroundCount);
 }
 
 }  // namespace phormica::sim
