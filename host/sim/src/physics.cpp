@@ -21,7 +21,8 @@ namespace {
 
 constexpr int kContactSweeps = 10;
 constexpr double kContactTolerance = 1e-6;  // m
-constexpr int kAllPairsMax = 24;            // above this, neighbours come from a uniform grid
+constexpr int kAllPairsMax =
+    24;  // above this, neighbours come from a uniform grid (<= 32: bit sets)
 
 // sin and cos of a small angle (|x| <= 0.5 rad) by their Taylor series to x^10: error below
 // 1e-12, deterministic everywhere, and cheaper than libm.
@@ -35,17 +36,32 @@ void small_sincos(double x, double& s, double& c) {
   c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30 * (1 - x2 / 56 * (1 - x2 / 90))));
 }
 
+// Small swarms: every pair's distance once (the same bits either way round), neighbours and
+// contact candidates as bit sets, then the lists in ascending order.
 void add_neighbour_all_pairs(World::State& s) {
-  s.nb.clear();
-  const double r2 = kNeighbourM * kNeighbourM;
+  uint32_t near[kAllPairsMax] = {}, touch[kAllPairsMax] = {};
+  const double r2 = kNeighbourM * kNeighbourM, c2 = kContactCandidateM * kContactCandidateM;
+  int total = 0;
   for (int i = 0; i < s.n; ++i) {
-    s.nb_start[i] = static_cast<int>(s.nb.size());
-    for (int j = 0; j < s.n; ++j) {
+    for (int j = i + 1; j < s.n; ++j) {
       double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
-      if (j != i && dx * dx + dy * dy < r2) s.nb.push_back(j);
+      double d2 = dx * dx + dy * dy;
+      if (d2 >= r2) continue;
+      near[i] |= uint32_t{1} << j, near[j] |= uint32_t{1} << i;
+      total += 2;
+      if (d2 < c2) touch[i] |= uint32_t{1} << j;
     }
   }
-  s.nb_start[s.n] = static_cast<int>(s.nb.size());
+  s.nb.resize(static_cast<size_t>(total));
+  int q = 0;
+  for (int i = 0; i < s.n; ++i) {
+    s.nb_start[i] = q;
+    for (uint32_t b = near[i]; b != 0; b &= b - 1) s.nb[q++] = __builtin_ctz(b);
+    for (uint32_t b = touch[i]; b != 0; b &= b - 1) {
+      s.pair_a.push_back(i), s.pair_b.push_back(__builtin_ctz(b));
+    }
+  }
+  s.nb_start[s.n] = q;
 }
 
 void add_neighbour_grid(World::State& s) {
@@ -137,10 +153,12 @@ double separate_pairs(World::State& s) {
 
 void build_neighbours(World::State& s) {
   if (s.n <= kAllPairsMax) {
+    s.pair_a.clear();
+    s.pair_b.clear();
     add_neighbour_all_pairs(s);
-  } else {
-    add_neighbour_grid(s);
+    return;
   }
+  add_neighbour_grid(s);  // uses pair_a as scratch
   s.pair_a.clear();
   s.pair_b.clear();
   const double c2 = kContactCandidateM * kContactCandidateM;
