@@ -48,7 +48,7 @@ double Rng::normal() {
     uint64_t bits = next();
     int layer = static_cast<int>(bits & (kLayers - 1));
     bool negative = (bits >> 7) & 1;
-    double u = static_cast<double>(bits >> 11) * 0x1.0p-53;
+    double u = static_cast<double>(static_cast<int64_t>(bits >> 11)) * 0x1.0p-53;  // as uniform()
     double x = u * t.edge[layer];
     if (x < t.edge[layer + 1]) return negative ? -x : x;
     if (layer == 0) {

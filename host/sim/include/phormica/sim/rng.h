@@ -52,8 +52,9 @@ class Rng {
     state_ += 0x9E3779B97F4A7C15ull;
     return mix64(state_);
   }
-  // U[0, 1) with 53 random bits.
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  // U[0, 1) with 53 random bits. The 53-bit integer goes through int64_t, whose conversion to
+  // double is one instruction on x86-64 (the unsigned one is a branch); the value is the same.
+  double uniform() { return static_cast<double>(static_cast<int64_t>(next() >> 11)) * 0x1.0p-53; }
   // U[lo, hi)
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   // U{lo, ..., hi_exclusive - 1}; hi_exclusive > lo. Multiply-shift (Lemire), bias < 2^-32 for
