@@ -81,19 +81,6 @@ void BM_SegmentWorstCase(benchmark::State& state) {
 }
 BENCHMARK(BM_SegmentWorstCase);
 
-// A camera that hands out the same frame: the step without the capture itself.
-class StillCamera final : public Camera {
- public:
-  explicit StillCamera(std::vector<uint8_t> yuyv) : yuyv_(std::move(yuyv)) {}
-  Status capture(FrameView& out, int64_t) override {
-    out = FrameView{yuyv_.data(), yuyv_.size(), kFrameWidth, kFrameHeight, PixelFormat::kYuyv};
-    return Status::kOk;
-  }
-
- private:
-  std::vector<uint8_t> yuyv_;
-};
-
 class NullLogger final : public RunLogger {
  public:
   NullLogger() : fd_(open("/dev/null", O_WRONLY)), sink_(fd_), writer_(sink_) {}
@@ -126,7 +113,8 @@ void BM_ControlStep(benchmark::State& state) {
   GroundSensor ground(bus);
   UvRing uv(bus, clock);
   const CameraCalibration cal = default_camera_calibration();
-  StillCamera camera(yuyv_of(testing::bench_scene(cal)));
+  const std::vector<uint8_t> frame = yuyv_of(testing::bench_scene(cal));
+  testing::StillCamera camera(frame.data(), frame.size());  // the step without the capture
   static auto seg = std::make_unique<Segmenter>();
   (void)seg->configure(cal, kFrameWidth, kFrameHeight);
   NullLogger logger;

@@ -5,7 +5,10 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 
+#include "phormica/overo/camera.h"
 #include "synthetic_frame.h"
 
 namespace phormica::overo::testing {
@@ -24,5 +27,19 @@ inline RgbImage bench_scene(const CameraCalibration& cal) {
   }
   return img;
 }
+
+// A camera that hands out the same YUYV frame every step; the caller keeps the pixels.
+class StillCamera final : public Camera {
+ public:
+  StillCamera(const uint8_t* yuyv, size_t bytes) : yuyv_(yuyv), bytes_(bytes) {}
+  Status capture(FrameView& out, int64_t) override {
+    out = FrameView{yuyv_, bytes_, kFrameWidth, kFrameHeight, PixelFormat::kYuyv};
+    return Status::kOk;
+  }
+
+ private:
+  const uint8_t* yuyv_;
+  size_t bytes_;
+};
 
 }  // namespace phormica::overo::testing

@@ -317,19 +317,6 @@ TEST(ControlLoop, TheHilLogReplaysBitForBit) {
   EXPECT_TRUE(any_transition);  // and the probabilistic transition
 }
 
-// A camera that hands out the same frame every step.
-class StillCamera final : public Camera {
- public:
-  explicit StillCamera(std::vector<uint8_t> yuyv) : yuyv_(std::move(yuyv)) {}
-  Status capture(FrameView& out, int64_t) override {
-    out = FrameView{yuyv_.data(), yuyv_.size(), kFrameWidth, kFrameHeight, PixelFormat::kYuyv};
-    return Status::kOk;
-  }
-
- private:
-  std::vector<uint8_t> yuyv_;
-};
-
 TEST(ControlLoop, CameraBlobsReachTheControllerAndFramesAreLoggedEveryNSteps) {
   LoopConfig config;
   config.log_camera_every = 2;
@@ -344,7 +331,7 @@ TEST(ControlLoop, CameraBlobsReachTheControllerAndFramesAreLoggedEveryNSteps) {
   testing::draw_disc(img, testing::point_for(cal, 1.5708, 20.0), 4, testing::Rgb{40, 200, 60});
   std::vector<uint8_t> yuyv(kMaxFramePixels * 2);
   rgb_to_yuyv(img.pixels.data(), kFrameWidth, kFrameHeight, yuyv.data());
-  StillCamera camera(yuyv);
+  testing::StillCamera camera(yuyv.data(), yuyv.size());
   auto seg = std::make_unique<Segmenter>();
   ASSERT_EQ(seg->configure(cal, kFrameWidth, kFrameHeight), Status::kOk);
   MemoryLogger logger;

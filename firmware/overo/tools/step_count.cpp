@@ -21,18 +21,6 @@ namespace {
 using namespace phormica;
 using namespace phormica::overo;
 
-class StillCamera final : public Camera {
- public:
-  explicit StillCamera(const uint8_t* yuyv) : yuyv_(yuyv) {}
-  Status capture(FrameView& out, int64_t) override {
-    out = FrameView{yuyv_, kMaxFramePixels * 2u, kFrameWidth, kFrameHeight, PixelFormat::kYuyv};
-    return Status::kOk;
-  }
-
- private:
-  const uint8_t* yuyv_;
-};
-
 // Encodes every record (as the robot does) into memory, then forgets it: the step's own work
 // without the write() system call.
 class MemoryLogger final : public RunLogger {
@@ -80,7 +68,7 @@ int run_steps(long n) {
   (void)bus.attach(kGroundSensorAddress, ground_module);
   GroundSensor ground(bus);
   UvRing uv(bus, clock);
-  StillCamera camera(g_yuyv);
+  testing::StillCamera camera(g_yuyv, sizeof g_yuyv);
   MemoryLogger logger;
   LoopDevices d;
   d.link = &link;
