@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "backend_run.h"
 #include "commands.h"
 #include "phormica/compare/analysis.h"
 #include "phormica/compare/compare.h"
@@ -19,10 +20,8 @@
 #include "phormica/compare/scenario.h"
 #include "phormica/design/backend.h"
 #include "phormica/design/method.h"
-#ifdef PHORMICA_HAVE_MPI
-#include "phormica/design/mpi_backend.h"
-#endif
 #include "phormica/sim/mission_io.h"
+#include "progress_line.h"
 
 namespace phormica::cli {
 namespace {
@@ -49,11 +48,6 @@ std::vector<std::string> split(const std::string& list) {
   for (std::string item; std::getline(ss, item, ',');)
     if (!item.empty()) out.push_back(item);
   return out;
-}
-
-std::string clock_text(double seconds) {
-  const long s = std::lround(std::max(0.0, seconds));
-  return fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60);
 }
 
 // The name a mission gets in file names: a built-in name as it is, a file by its stem.
@@ -88,48 +82,22 @@ std::vector<d::Method> methods_of(const std::string& list) {
   return out;
 }
 
-// Rewritten in place on a terminal (at most 4 times a second); otherwise one line per design.
-class ProgressLine {
- public:
-  explicit ProgressLine(bool quiet) : quiet_(quiet), tty_(isatty(STDERR_FILENO) == 1) {}
-  void update(const cmp::Progress& p) {
-    if (quiet_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (tty_ && now - last_ < std::chrono::milliseconds(250) && p.stage != "done") return;
-    // Off a terminal: a line per stage and per whole percent of the runs.
-    const uint64_t percent = p.runs_done * 100 / std::max<uint64_t>(1, p.runs_total);
-    if (!tty_ && p.stage == last_stage_ && percent == last_percent_) return;
-    last_ = now;
-    last_stage_ = p.stage;
-    last_percent_ = percent;
-    std::fprintf(stderr, "%s%s%s", tty_ ? "\r" : "", text(p).c_str(), tty_ ? "\x1b[K" : "\n");
-    std::fflush(stderr);
-    shown_ = true;
-  }
-  void done() {
-    if (shown_ && tty_) std::fputc('\n', stderr);
-  }
-
- private:
-  static std::string text(const cmp::Progress& p) {
-    std::string t =
-        fmt::format("compare: designs {}/{} | runs {}/{} ({:.1f}%) | {} elapsed, ETA {} | {}",
-                    p.designs_done, p.designs_total, p.runs_done, p.runs_total,
-                    100.0 * double(p.runs_done) / double(std::max<uint64_t>(1, p.runs_total)),
-                    clock_text(p.elapsed_s), clock_text(p.eta_s), p.stage);
-    if (p.design.iteration > 0)
-      t += fmt::format(
-          ": {} {}/{}",
-          p.stage.find("evopheromone") != std::string::npos ? "generation" : "iteration",
-          p.design.iteration, std::max(p.design.iteration, p.design.iterations));
-    if (p.design.has_best) t += fmt::format(", best {:.4g}", p.design.best_mean_score);
-    return t;
-  }
-  bool quiet_, tty_, shown_ = false;
-  std::chrono::steady_clock::time_point last_{};
-  std::string last_stage_;
-  uint64_t last_percent_ = 0;
-};
+// The comparison's line; off a terminal a new line per stage and per whole percent of the runs.
+void show_progress(ProgressLine& line, const cmp::Progress& p) {
+  const uint64_t percent = p.runs_done * 100 / std::max<uint64_t>(1, p.runs_total);
+  if (!line.due(fmt::format("{} {}", p.stage, percent), p.stage == "done")) return;
+  std::string t =
+      fmt::format("compare: designs {}/{} | runs {}/{} ({:.1f}%) | {} elapsed, ETA {} | {}",
+                  p.designs_done, p.designs_total, p.runs_done, p.runs_total,
+                  100.0 * double(p.runs_done) / double(std::max<uint64_t>(1, p.runs_total)),
+                  clock_text(p.elapsed_s), clock_text(p.eta_s), p.stage);
+  if (p.design.iteration > 0)
+    t += fmt::format(": {} {}/{}",
+                     p.stage.find("evopheromone") != std::string::npos ? "generation" : "iteration",
+                     p.design.iteration, std::max(p.design.iteration, p.design.iterations));
+  if (p.design.has_best) t += fmt::format(", best {:.4g}", p.design.best_mean_score);
+  line.show(t);
+}
 
 void print_ranks(const cmp::Results& r, const cmp::Analysis& a) {
   if (!a.by_design.valid) return;
@@ -149,7 +117,7 @@ void compare_on(d::Backend& backend, const CompareArgs& a,
   cmp::Results results;
   try {
     results = cmp::run_compare(scenarios, o, backend, a.threads,
-                               [&line](const cmp::Progress& p) { line.update(p); });
+                               [&line](const cmp::Progress& p) { show_progress(line, p); });
   } catch (const std::invalid_argument& e) {
     line.done();
     throw BadInput(e.what());
@@ -171,21 +139,10 @@ void run_compare_command(const CompareArgs& a) {
   o.budget = a.budget;
   o.eval_seeds = a.eval_seeds;
   o.seed = a.seed;
-  if (!a.mpi) {
-    d::ThreadPoolBackend backend(cmp::multiplexed(scenarios), a.threads);
-    return compare_on(backend, a, scenarios, o);
-  }
-#ifdef PHORMICA_HAVE_MPI
-  // Every rank checked the arguments above; the workers only evaluate what rank 0 sends (a
-  // job's seed names its mission, compare::tag_seed), so the results are those of the threads.
-  d::MpiSession session(nullptr, nullptr);
-  d::MpiBackend backend(cmp::multiplexed(scenarios), a.threads);
-  if (!backend.coordinator()) return backend.serve();
-  compare_on(backend, a, scenarios, o);
-  backend.finish();
-#else
-  throw BadInput("--mpi: this phormica was built without MPI (install libopenmpi-dev)");
-#endif
+  // Under MPI every rank checked the arguments above; the workers only evaluate what rank 0
+  // sends (a job's seed names its mission, compare::tag_seed), so the results are the threads'.
+  with_backend(cmp::multiplexed(scenarios), a.mpi, a.threads,
+               [&](d::Backend& backend) { compare_on(backend, a, scenarios, o); });
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "backend_run.h"
 #include "commands.h"
 #include "design_method.h"
 #include "phormica/design/design.h"
@@ -34,9 +35,7 @@
 #include "phormica/sim/mission_io.h"
 #include "phormica/sim/render.h"
 #include "phormica/sim/world.h"
-#ifdef PHORMICA_HAVE_MPI
-#include "phormica/design/mpi_backend.h"
-#endif
+#include "progress_line.h"
 
 namespace phormica::cli {
 namespace {
@@ -63,47 +62,6 @@ struct Context {
   std::string backend;
   std::vector<uint64_t> test_seeds;
   std::vector<double> test_scores;
-};
-
-std::string clock_text(double seconds) {
-  const long s = std::lround(std::max(0.0, seconds));
-  if (s >= 3600) return fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60);
-  return fmt::format("{}:{:02}", s / 60, s % 60);
-}
-
-// The live progress line on stderr: rewritten in place on a terminal (at most 4 times a second),
-// one line per 5% of the budget otherwise (logs, CI).
-class ProgressLine {
- public:
-  explicit ProgressLine(bool quiet) : quiet_(quiet), tty_(isatty(STDERR_FILENO) == 1) {}
-  void update(const d::Progress& p) {
-    if (quiet_) return;
-    const auto now = std::chrono::steady_clock::now();
-    const uint64_t step = p.runs_done * 20 / std::max<uint64_t>(1, p.runs_total);
-    if (tty_ && now - last_ < std::chrono::milliseconds(250)) return;
-    if (!tty_ && step == last_step_) return;
-    last_ = now;
-    last_step_ = step;
-    std::fprintf(stderr, "%s%s%s", tty_ ? "\r" : "", text(p).c_str(), tty_ ? "\x1b[K" : "\n");
-    std::fflush(stderr);
-    shown_ = true;
-  }
-  void done() {
-    if (shown_ && tty_) std::fputc('\n', stderr);
-  }
-
- private:
-  static std::string text(const d::Progress& p) {
-    const double share = 100.0 * double(p.runs_done) / double(std::max<uint64_t>(1, p.runs_total));
-    std::string best = p.has_best ? fmt::format("{:.6g}", p.best_mean_score) : "-";
-    return fmt::format(
-        "design: {}/{} runs ({:.0f}%) | {} elapsed, ETA {} | iteration {}/{} | best {}",
-        p.runs_done, p.runs_total, share, clock_text(p.elapsed_s), clock_text(p.eta_s), p.iteration,
-        std::max(p.iteration, p.iterations), best);
-  }
-  bool quiet_, tty_, shown_ = false;
-  std::chrono::steady_clock::time_point last_{};
-  uint64_t last_step_ = UINT64_MAX;
 };
 
 sim::Mission load_mission(const std::string& name) {
@@ -326,8 +284,9 @@ void design_on(d::Backend& backend, const DesignArgs& a, const sim::Mission& mis
   ProgressLine line(a.quiet);
   d::DesignResult r;
   try {
-    r = d::run_design(grammar, encoder_of(grammar), backend, o,
-                      [&line](const d::Progress& p) { line.update(p); });
+    r = d::run_design(grammar, encoder_of(grammar), backend, o, [&line](const d::Progress& p) {
+      show_design_progress(line, p, "iteration");
+    });
   } catch (const std::invalid_argument& e) {
     line.done();
     throw BadInput(e.what());
@@ -341,32 +300,14 @@ void design_on(d::Backend& backend, const DesignArgs& a, const sim::Mission& mis
                  r.best.mean_score, r.best.runs, held_out_text(ctx).c_str(), a.output.c_str());
 }
 
-void run_mpi(const DesignArgs& a, const sim::Mission& mission) {
-#ifdef PHORMICA_HAVE_MPI
-  d::MpiSession session(nullptr, nullptr);
-  d::MpiBackend backend(evaluator_of(mission), a.threads);
-  if (!backend.coordinator()) {
-    backend.serve();
-    return;
-  }
-  design_on(backend, a, mission);
-  backend.finish();
-#else
-  (void)a;
-  (void)mission;
-  throw BadInput("--mpi: this phormica was built without MPI (install libopenmpi-dev)");
-#endif
-}
-
 void run_design_command(const DesignArgs& a) {
   if (a.budget == 0) throw BadInput("--budget must be at least 1 run");
   if (a.test_runs < 0) throw BadInput("--test-runs must be 0 or more");
   method_of(a.method);  // bad input before anything runs
   const sim::Mission mission = load_mission(a.mission);
   prepare_output(a.output);
-  if (a.mpi) return run_mpi(a, mission);
-  d::ThreadPoolBackend backend(evaluator_of(mission), a.threads);
-  design_on(backend, a, mission);
+  with_backend(evaluator_of(mission), a.mpi, a.threads,
+               [&](d::Backend& backend) { design_on(backend, a, mission); });
 }
 
 }  // namespace

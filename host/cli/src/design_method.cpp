@@ -19,6 +19,7 @@
 #include "phormica/pfsm/text/json.h"
 #include "phormica/sim/evaluate.h"
 #include "phormica/sim/render.h"
+#include "progress_line.h"
 
 namespace phormica::cli {
 
@@ -33,44 +34,6 @@ void write_file(const fs::path& path, const std::string& bytes) {
   out.close();
   if (!out) throw std::runtime_error(fmt::format("cannot write {}", path.string()));
 }
-
-std::string clock_text(double seconds) {
-  const long s = std::lround(std::max(0.0, seconds));
-  return fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60);
-}
-
-// On a terminal the line is rewritten in place (at most 4 times a second); otherwise one line
-// per 5% of the budget (logs, CI).
-class ProgressLine {
- public:
-  explicit ProgressLine(bool quiet) : quiet_(quiet), tty_(isatty(STDERR_FILENO) == 1) {}
-  void update(const d::Progress& p) {
-    if (quiet_) return;
-    const auto now = std::chrono::steady_clock::now();
-    const uint64_t step = p.runs_done * 20 / std::max<uint64_t>(1, p.runs_total);
-    if (tty_ && now - last_ < std::chrono::milliseconds(250) && p.runs_done < p.runs_total) return;
-    if (!tty_ && step == last_step_) return;
-    last_ = now;
-    last_step_ = step;
-    const std::string best = p.has_best ? fmt::format("{:.4g}", p.best_mean_score) : "-";
-    std::fprintf(
-        stderr, "%s%s%s", tty_ ? "\r" : "",
-        fmt::format("design: {}/{} runs | {} elapsed, ETA {} | generation {}/{} | best {}",
-                    p.runs_done, p.runs_total, clock_text(p.elapsed_s), clock_text(p.eta_s),
-                    p.iteration, std::max(p.iteration, p.iterations), best)
-            .c_str(),
-        tty_ ? "\x1b[K" : "\n");
-    shown_ = true;
-  }
-  void done() {
-    if (shown_ && tty_) std::fputc('\n', stderr);
-  }
-
- private:
-  bool quiet_, tty_, shown_ = false;
-  std::chrono::steady_clock::time_point last_{};
-  uint64_t last_step_ = UINT64_MAX;
-};
 
 pfsm::Controller decoded(const std::vector<uint8_t>& blob) {
   pfsm::Controller c{};
@@ -171,8 +134,9 @@ void design_with_method(d::Method method, d::Backend& backend, const MethodDesig
   ProgressLine line(a.quiet);
   d::MethodResult r;
   try {
-    r = d::run_method(method, backend, {a.budget, a.seed, sense},
-                      [&line](const d::Progress& p) { line.update(p); });
+    r = d::run_method(method, backend, {a.budget, a.seed, sense}, [&line](const d::Progress& p) {
+      show_design_progress(line, p, "generation");
+    });
   } catch (const std::invalid_argument& e) {
     line.done();
     throw BadInput(e.what());
