@@ -5,22 +5,16 @@
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 
-function(run name)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-                  TIMEOUT 600)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${name} failed (${rc}):\n${out}\n${err}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../../../cmake/cli_checks.cmake)
 
 set(common --missions ${MISSION} --methods habanero,evopheromone,random-walk --designs 2
     --budget 1008 --eval-seeds 2 --seed 5 -q)
-run(threads-1 ${PHORMICA} compare ${common} -j 1 -o ${OUT}/t1)
-run(threads-2 ${PHORMICA} compare ${common} -j 2 -o ${OUT}/t2)
+cli_run(threads-1 ${PHORMICA} compare ${common} -j 1 -o ${OUT}/t1)
+cli_run(threads-2 ${PHORMICA} compare ${common} -j 2 -o ${OUT}/t2)
 set(runs t2)
 if(MPIEXEC)
   # OpenMPI's own allocations would be reported by LeakSanitizer in sanitizer builds.
-  run(mpi-2 ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
+  cli_run(mpi-2 ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
       ${MPIEXEC} --allow-run-as-root --oversubscribe -np 2
       ${PHORMICA} compare --mpi ${common} -j 1 -o ${OUT}/m2)
   list(APPEND runs m2)
@@ -52,8 +46,5 @@ foreach(r ${runs})
   endforeach()
 endforeach()
 
-execute_process(COMMAND ${PHORMICA} compare --missions ${MISSION} --methods habanero,annealing
-                -o ${OUT}/bad RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "unknown method \"annealing\"")
-  message(FATAL_ERROR "a bad method should exit with 2 and name it (${rc}): ${err}")
-endif()
+cli_refused(2 "unknown method \"annealing\"" ${PHORMICA} compare --missions ${MISSION}
+            --methods habanero,annealing -o ${OUT}/bad)

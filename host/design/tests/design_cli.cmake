@@ -5,21 +5,15 @@
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 
-function(design name)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-                  TIMEOUT 300)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${name} failed (${rc}):\n${out}\n${err}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../../../cmake/cli_checks.cmake)
 
 set(common -m ${MISSION} -b 1200 -s 3 -q)
-design(threads-1 ${PHORMICA} design ${common} -j 1 -o ${OUT}/t1)
-design(threads-2 ${PHORMICA} design ${common} -j 2 -o ${OUT}/t2)
+cli_run(threads-1 ${PHORMICA} design ${common} -j 1 -o ${OUT}/t1)
+cli_run(threads-2 ${PHORMICA} design ${common} -j 2 -o ${OUT}/t2)
 set(runs t1 t2)
 if(MPIEXEC)
   # OpenMPI's own allocations would be reported by LeakSanitizer in sanitizer builds.
-  design(mpi-2 ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
+  cli_run(mpi-2 ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
          ${MPIEXEC} --allow-run-as-root --oversubscribe -np 2
          ${PHORMICA} design --mpi ${common} -j 1 -o ${OUT}/m2)
   list(APPEND runs m2)
@@ -57,15 +51,7 @@ foreach(r ${runs})
 endforeach()
 
 # Bad input: status 2 and a message naming what was wrong.
-function(refused needle)
-  execute_process(COMMAND ${PHORMICA} design ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err
-                  OUTPUT_QUIET)
-  string(FIND "${err}" "${needle}" at)
-  if(NOT rc EQUAL 2 OR at LESS 0)
-    message(FATAL_ERROR "phormica design ${ARGN}: expected status 2 and '${needle}', got ${rc}: ${err}")
-  endif()
-endfunction()
-refused("needs at least 1008" -m ${MISSION} -b 100 -o ${OUT}/small)
-refused("no built-in mission" -m no_such_mission -o ${OUT}/none)
-refused("--test-runs" -m ${MISSION} --test-runs -1 -o ${OUT}/neg)
+cli_refused(2 "needs at least 1008" ${PHORMICA} design -m ${MISSION} -b 100 -o ${OUT}/small)
+cli_refused(2 "no built-in mission" ${PHORMICA} design -m no_such_mission -o ${OUT}/none)
+cli_refused(2 "--test-runs" ${PHORMICA} design -m ${MISSION} --test-runs -1 -o ${OUT}/neg)
 message(STATUS "phormica design: outputs complete, ${runs} identical, bad input refused")

@@ -2,18 +2,17 @@
 // generation's best, median and worst fitness as exact hexadecimal floats, and the best blob's
 // bytes) to a file, so that mpi_determinism.cmake can compare runs byte for byte.
 //   phormica_design_evo_mpi_probe --backend threads|mpi --threads T --out FILE
-// Exit status: 0 ok, 2 bad arguments, 1 failure.
+// Exit status: 0 ok, 2 bad arguments, 1 failure (probe_main.h).
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <exception>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 
 #include "phormica/design/evopheromone.h"
-#include "phormica/design/mpi_backend.h"
 #include "phormica/design/rng.h"
 #include "phormica/pfsm/codec.h"
+#include "probe_main.h"
 
 namespace {
 
@@ -59,46 +58,12 @@ EvoOptions options() {
   return o;
 }
 
-int run(int argc, char** argv) {
-  std::string backend, out;
-  unsigned threads = 1;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--backend"))
-      backend = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--threads"))
-      threads = static_cast<unsigned>(std::stoul(argv[i + 1]));
-    else if (!std::strcmp(argv[i], "--out"))
-      out = argv[i + 1];
-  }
-  if ((backend != "threads" && backend != "mpi") || out.empty()) {
-    std::fprintf(stderr, "usage: %s --backend threads|mpi --threads T --out FILE\n", argv[0]);
-    return 2;
-  }
-  if (backend == "threads") {
-    ThreadPoolBackend pool(score, threads);
-    write(run_evopheromone(pool, options()), out);
-    return 0;
-  }
-  MpiSession session(&argc, &argv);
-  MpiBackend mpi(score, threads);
-  if (!mpi.coordinator()) {
-    mpi.serve();
-    return 0;
-  }
-  const EvoResult r = run_evopheromone(mpi, options());
-  mpi.finish();
-  write(r, out);
-  std::printf("%s: best %.4f\n", mpi.describe().c_str(), r.best_mean_score);
-  return 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "probe: %s\n", e.what());
-    return 1;
-  }
+  return testing::probe_main(argc, argv, score, [](Backend& backend, const std::string& out) {
+    const EvoResult r = run_evopheromone(backend, options());
+    write(r, out);
+    return "best " + std::to_string(r.best_mean_score);
+  });
 }

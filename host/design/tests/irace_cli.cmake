@@ -23,29 +23,13 @@ if(NOT rc EQUAL 0)
 endif()
 message(STATUS "irace ${version}")
 
-function(run name)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-                  WORKING_DIRECTORY ${OUT} TIMEOUT 300)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${name} failed (${rc}):\n${out}\n${err}")
-  endif()
-  set(out "${out}" PARENT_SCOPE)
-  set(err "${err}" PARENT_SCOPE)
-endfunction()
+set(CLI_CHECK_DIR ${OUT})
+include(${CMAKE_CURRENT_LIST_DIR}/../../../cmake/cli_checks.cmake)
 
-# Expects a non-zero exit and `needle` in the output (stdout and stderr).
-function(refused name needle)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-                  WORKING_DIRECTORY ${OUT} TIMEOUT 300)
-  string(FIND "${out}${err}" "${needle}" at)
-  if(rc EQUAL 0 OR at LESS 0)
-    message(FATAL_ERROR "${name}: expected a failure naming '${needle}', got ${rc}:\n${out}\n${err}")
-  endif()
-endfunction()
 
 # The score `phormica simulate` prints for one seed (second column of its table).
 function(score_of mission seed config out_var)
-  run(simulate ${PHORMICA} simulate -m ${mission} -s ${seed} -j 1 -- ${config})
+  cli_run(simulate ${PHORMICA} simulate -m ${mission} -s ${seed} -j 1 -- ${config})
   if(NOT out MATCHES "\n${seed}\t([^\n]+)\n")
     message(FATAL_ERROR "no score for seed ${seed} in:\n${out}")
   endif()
@@ -71,52 +55,52 @@ endfunction()
 
 # ---- 1. the target runner's cost -----------------------------------------------------------
 set(walk --nstates 2 --s0 0 --rwm0 10 --phe0 0 --n0 1 --n0x0 0 --c0x0 1 --p0x0 0.9 --s1 1 --phe1 1)
-run(export-max ${PHORMICA} irace-export ${OUT}/max -m ${MISSION} -b 54 --iterations 1 -s 1..5)
-run(export-min ${PHORMICA} irace-export ${OUT}/min -m aggregation -b 54 --iterations 1 -s 1..5)
+cli_run(export-max ${PHORMICA} irace-export ${OUT}/max -m ${MISSION} -b 54 --iterations 1 -s 1..5)
+cli_run(export-min ${PHORMICA} irace-export ${OUT}/min -m aggregation -b 54 --iterations 1 -s 1..5)
 foreach(seed 3 11)
   # tiny_decision maximises: cost = -score.
   score_of(${MISSION} ${seed} "${walk}" score)
   negated("${score}" expected)
-  run(runner-max ${OUT}/max/target-runner 7 2 424242 ${seed} ${walk})
+  cli_run(runner-max ${OUT}/max/target-runner 7 2 424242 ${seed} ${walk})
   expect_equal("maximised mission, seed ${seed}: cost" "${out}" "${expected}\n")
-  run(runner-bound ${OUT}/max/target-runner 7 2 424242 ${seed} 12.5 ${walk})
+  cli_run(runner-bound ${OUT}/max/target-runner 7 2 424242 ${seed} 12.5 ${walk})
   expect_equal("maximised mission with a bound, seed ${seed}: cost" "${out}" "${expected}\n")
   # aggregation minimises: cost = score (not a whole number, so every digit is compared).
   score_of(aggregation ${seed} "${walk}" score)
-  run(runner-min ${OUT}/min/target-runner 7 2 424242 ${seed} ${walk})
+  cli_run(runner-min ${OUT}/min/target-runner 7 2 424242 ${seed} ${walk})
   expect_equal("minimised mission, seed ${seed}: cost" "${out}" "${score}\n")
 endforeach()
 if(NOT score MATCHES "\\.")
   message(FATAL_ERROR "aggregation's score ${score} is a whole number: pick another seed")
 endif()
 # PHORMICA overrides the executable; echo shows exactly what the runner passes on.
-run(override ${CMAKE_COMMAND} -E env PHORMICA=echo ${OUT}/max/target-runner 7 2 424242 3 ${walk})
+cli_run(override ${CMAKE_COMMAND} -E env PHORMICA=echo ${OUT}/max/target-runner 7 2 424242 3 ${walk})
 expect_equal("forwarded command" "${out}"
              "simulate --mission ${OUT}/max/mission.json --seeds 3 --threads 1 --cost -- --nstates 2 --s0 0 --rwm0 10 --phe0 0 --n0 1 --n0x0 0 --c0x0 1 --p0x0 0.9 --s1 1 --phe1 1\n")
-refused(bad-config "--nstates" ${OUT}/max/target-runner 7 2 1 3 --nstates 9 --s0 0 --phe0 0)
-refused(bad-value "--p0x0" ${OUT}/max/target-runner 7 2 1 3 --nstates 2 --s0 1 --phe0 0
+cli_refused(nonzero "--nstates" ${OUT}/max/target-runner 7 2 1 3 --nstates 9 --s0 0 --phe0 0)
+cli_refused(nonzero "--p0x0" ${OUT}/max/target-runner 7 2 1 3 --nstates 2 --s0 1 --phe0 0
         --n0 1 --n0x0 0 --c0x0 4 --p0x0 0.905 --s1 1 --phe1 0)
-refused(few-arguments "expected ID_CONFIGURATION" ${OUT}/max/target-runner 7 2 1 3)
-refused(cost-seeds "--cost: expected exactly one seed" ${PHORMICA} simulate -m ${MISSION} -s 1..2
+cli_refused(nonzero "expected ID_CONFIGURATION" ${OUT}/max/target-runner 7 2 1 3)
+cli_refused(nonzero "--cost: expected exactly one seed" ${PHORMICA} simulate -m ${MISSION} -s 1..2
         --cost -- ${walk})
 
 # ---- 2. the minimum budget is irace's ------------------------------------------------------
-refused(budget-default "at least 1008 runs" ${PHORMICA} irace-export ${OUT}/x -m ${MISSION} -b 1007)
-refused(budget-one "at least 54 runs" ${PHORMICA} irace-export ${OUT}/x -m ${MISSION} -b 53
+cli_refused(nonzero "at least 1008 runs" ${PHORMICA} irace-export ${OUT}/x -m ${MISSION} -b 1007)
+cli_refused(nonzero "at least 54 runs" ${PHORMICA} irace-export ${OUT}/x -m ${MISSION} -b 53
         --iterations 1)
-refused(few-seeds "at least 5 instances" ${PHORMICA} irace-export ${OUT}/x -m ${MISSION} -s 1..4)
-refused(twice "seed 3 is given twice" ${PHORMICA} irace-export ${OUT}/x -m ${MISSION} -s 1..5,3)
-refused(mission "no_such_mission" ${PHORMICA} irace-export ${OUT}/x -m no_such_mission)
-run(export-1008 ${PHORMICA} irace-export ${OUT}/b1008 -m ${MISSION} -b 1008)
-refused(irace-1008 "at least '1008'" ${RSCRIPT} -e "irace::irace.cmdline()"
+cli_refused(nonzero "at least 5 instances" ${PHORMICA} irace-export ${OUT}/x -m ${MISSION} -s 1..4)
+cli_refused(nonzero "seed 3 is given twice" ${PHORMICA} irace-export ${OUT}/x -m ${MISSION} -s 1..5,3)
+cli_refused(nonzero "no_such_mission" ${PHORMICA} irace-export ${OUT}/x -m no_such_mission)
+cli_run(export-1008 ${PHORMICA} irace-export ${OUT}/b1008 -m ${MISSION} -b 1008)
+cli_refused(nonzero "at least '1008'" ${RSCRIPT} -e "irace::irace.cmdline()"
         --scenario ${OUT}/b1008/scenario.txt --max-experiments 1007)
-refused(irace-54 "at least '54'" ${RSCRIPT} -e "irace::irace.cmdline()"
+cli_refused(nonzero "at least '54'" ${RSCRIPT} -e "irace::irace.cmdline()"
         --scenario ${OUT}/max/scenario.txt --max-experiments 53)
 
 # ---- 3. a real irace run and its best configuration -----------------------------------------
 # Seeds 101..140 differ from their positions in instances.txt, so the check below would catch
 # an instance number passed where the seed belongs.
-run(export ${PHORMICA} irace-export ${OUT}/tune -m ${MISSION} -b 54 --iterations 1 -s 101..140
+cli_run(export ${PHORMICA} irace-export ${OUT}/tune -m ${MISSION} -b 54 --iterations 1 -s 101..140
     -j 2 --seed 5)
 foreach(f parameters.txt scenario.txt instances.txt mission.json target-runner best-controller
           README.md)
@@ -125,7 +109,7 @@ foreach(f parameters.txt scenario.txt instances.txt mission.json target-runner b
   endif()
 endforeach()
 string(TIMESTAMP t0 "%s")
-run(irace ${RSCRIPT} -e "irace::irace.cmdline()" --scenario ${OUT}/tune/scenario.txt)
+cli_run(irace ${RSCRIPT} -e "irace::irace.cmdline()" --scenario ${OUT}/tune/scenario.txt)
 string(TIMESTAMP t1 "%s")
 math(EXPR seconds "${t1} - ${t0}")
 file(WRITE ${OUT}/irace-output.txt "${out}")
@@ -133,12 +117,12 @@ if(NOT out MATCHES "# Best configurations as commandlines[^\n]*\n *[0-9]+ +([^\n
   message(FATAL_ERROR "irace printed no best configuration:\n${out}")
 endif()
 string(STRIP "${CMAKE_MATCH_1}" printed_best)
-run(best-controller ${OUT}/tune/best-controller)
+cli_run(best-controller ${OUT}/tune/best-controller)
 message(STATUS "irace (${seconds} s): ${err}")
 file(READ ${OUT}/tune/best.txt best)
 string(STRIP "${best}" best)
 expect_equal("best.txt against irace's printed best" "${best}" "${printed_best}")
-run(show ${PHORMICA} show ${OUT}/tune/best.blob)
+cli_run(show ${PHORMICA} show ${OUT}/tune/best.blob)
 if(NOT out MATCHES "PFSM")
   message(FATAL_ERROR "phormica show cannot read irace's best blob:\n${out}")
 endif()
@@ -153,7 +137,7 @@ seed <- r$scenario$instances[instance]
 k <- !is.na(cost)
 cat(paste0(seed[k], ' ', as.character(cost[k]), '\\n'), sep = '')
 ")
-run(costs ${RSCRIPT} --vanilla ${OUT}/costs.R)
+cli_run(costs ${RSCRIPT} --vanilla ${OUT}/costs.R)
 string(REGEX MATCHALL "[^\n]+" pairs "${out}")
 list(LENGTH pairs n)
 if(n LESS 5)
@@ -164,7 +148,7 @@ foreach(pair ${pairs})
   string(REPLACE " " ";" pair "${pair}")
   list(GET pair 0 seed)
   list(GET pair 1 cost)
-  run(simulate-best ${PHORMICA} simulate -m ${MISSION} -c ${OUT}/tune/best.blob -s ${seed} -j 1)
+  cli_run(simulate-best ${PHORMICA} simulate -m ${MISSION} -c ${OUT}/tune/best.blob -s ${seed} -j 1)
   if(NOT out MATCHES "\n${seed}\t([^\n]+)\n")
     message(FATAL_ERROR "no score for seed ${seed}:\n${out}")
   endif()

@@ -1,0 +1,43 @@
+# Helpers of the command-line tests that run as `cmake -P` scripts (design, compare, irace-export).
+# Commands run in CLI_CHECK_DIR when it is set, with a 10-minute limit.
+
+# Runs the command after `name`; it must exit with status 0. Its stdout and stderr are left in
+# `out` and `err` of the caller.
+function(cli_run name)
+  set(dir)
+  if(CLI_CHECK_DIR)
+    set(dir WORKING_DIRECTORY ${CLI_CHECK_DIR})
+  endif()
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e ${dir}
+                  TIMEOUT 600)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${name} failed (${rc}):\n${o}\n${e}")
+  endif()
+  set(out "${o}" PARENT_SCOPE)
+  set(err "${e}" PARENT_SCOPE)
+endfunction()
+
+# Runs the command after `needle`; it must exit with `status` ("nonzero": any failure) and
+# print `needle` (stdout or stderr), the words that name what was wrong.
+function(cli_refused status needle)
+  set(dir)
+  if(CLI_CHECK_DIR)
+    set(dir WORKING_DIRECTORY ${CLI_CHECK_DIR})
+  endif()
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e ${dir}
+                  TIMEOUT 600)
+  string(FIND "${o}${e}" "${needle}" at)
+  if(status STREQUAL "nonzero")
+    set(bad_status FALSE)
+    if(rc EQUAL 0)
+      set(bad_status TRUE)
+    endif()
+  elseif(NOT rc EQUAL status)
+    set(bad_status TRUE)
+  endif()
+  if(bad_status OR at LESS 0)
+    string(REPLACE ";" " " shown "${ARGN}")
+    message(FATAL_ERROR
+            "${shown}: expected status ${status} and '${needle}', got ${rc}:\n${o}\n${e}")
+  endif()
+endfunction()
