@@ -1,14 +1,15 @@
 # Helpers of the command-line tests that run as `cmake -P` scripts (design, compare, irace-export).
-# Commands run in CLI_CHECK_DIR when it is set, with a 10-minute limit.
+# Commands run in CLI_CHECK_DIR when it is set (before the include), with a 10-minute limit.
+set(_cli_check_wd)
+if(CLI_CHECK_DIR)
+  set(_cli_check_wd WORKING_DIRECTORY ${CLI_CHECK_DIR})
+endif()
 
 # Runs the command after `name`; it must exit with status 0. Its stdout and stderr are left in
 # `out` and `err` of the caller.
 function(cli_run name)
-  set(dir)
-  if(CLI_CHECK_DIR)
-    set(dir WORKING_DIRECTORY ${CLI_CHECK_DIR})
-  endif()
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e ${dir}
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e
+                  ${_cli_check_wd}
                   TIMEOUT 600)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "${name} failed (${rc}):\n${o}\n${e}")
@@ -20,11 +21,8 @@ endfunction()
 # Runs the command after `needle`; it must exit with `status` ("nonzero": any failure) and
 # print `needle` (stdout or stderr), the words that name what was wrong.
 function(cli_refused status needle)
-  set(dir)
-  if(CLI_CHECK_DIR)
-    set(dir WORKING_DIRECTORY ${CLI_CHECK_DIR})
-  endif()
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e ${dir}
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e
+                  ${_cli_check_wd}
                   TIMEOUT 600)
   string(FIND "${o}${e}" "${needle}" at)
   if(status STREQUAL "nonzero")
