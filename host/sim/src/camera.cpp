@@ -241,10 +241,10 @@ Window window(const World::State& s, int i) {
   const PheromoneGrid& g = s.cm->grid;
   const double reach = rm41::kBlobMaxDistanceCm / 100.0 + 1e-3;
   return Window{
-      std::max(0, static_cast<int>(std::ceil((s.x[i] - reach - g.x0_m) / g.spacing_m))),
-      std::min(g.cols - 1, static_cast<int>(std::floor((s.x[i] + reach - g.x0_m) / g.spacing_m))),
-      std::max(0, static_cast<int>(std::ceil((s.y[i] - reach - g.y0_m) / g.spacing_m))),
-      std::min(g.rows - 1, static_cast<int>(std::floor((s.y[i] + reach - g.y0_m) / g.spacing_m)))};
+      std::max(0, ceil_int((s.x[i] - reach - g.x0_m) / g.spacing_m)),
+      std::min(g.cols - 1, floor_int((s.x[i] + reach - g.x0_m) / g.spacing_m)),
+      std::max(0, ceil_int((s.y[i] - reach - g.y0_m) / g.spacing_m)),
+      std::min(g.rows - 1, floor_int((s.y[i] + reach - g.y0_m) / g.spacing_m))};
 }
 
 // Every visible pheromone cell within 4.5..30 cm of robot i, one set bit at a time (any arena).

@@ -103,8 +103,8 @@ void build_cells(CompiledMission& c) {
 
 void CompiledMission::walls_near(double x, double y, const uint16_t*& begin,
                                  const uint16_t*& end) const {
-  int col = static_cast<int>(std::floor((x - wall_grid_x0) / kWallCellM));
-  int row = static_cast<int>(std::floor((y - wall_grid_y0) / kWallCellM));
+  int col = floor_int((x - wall_grid_x0) / kWallCellM);
+  int row = floor_int((y - wall_grid_y0) / kWallCellM);
   col = std::clamp(col, 0, wall_grid_cols - 1);
   row = std::clamp(row, 0, wall_grid_rows - 1);
   size_t k = static_cast<size_t>(row) * wall_grid_cols + col;

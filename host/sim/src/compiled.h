@@ -29,6 +29,17 @@ struct Led {
 constexpr double kWallCellM = 0.1;
 constexpr double kWallReachM = kProximityRingM + kProximityRangeM + 0.02;  // 0.106 m from a centre
 
+// floor(v) and ceil(v) as int, for grid indices (|v| < 2^31): the values of std::floor and
+// std::ceil, from one truncation and a comparison instead of their rounding sequences.
+inline int floor_int(double v) {
+  const int t = static_cast<int>(v);
+  return t - (static_cast<double>(t) > v);
+}
+inline int ceil_int(double v) {
+  const int t = static_cast<int>(v);
+  return t + (static_cast<double>(t) < v);
+}
+
 struct CompiledMission {
   Mission mission;
   std::vector<WallBox> walls;

@@ -48,10 +48,10 @@ void pheromone_expire(World::State& s, int step) {
 
 void pheromone_lay(World::State& s, double x, double y, double radius, int expiry) {
   const PheromoneGrid& g = s.cm->grid;
-  int c0 = std::max(0, static_cast<int>(std::ceil((x - radius - g.x0_m) / g.spacing_m)));
-  int c1 = std::min(g.cols - 1, static_cast<int>(std::floor((x + radius - g.x0_m) / g.spacing_m)));
-  int r0 = std::max(0, static_cast<int>(std::ceil((y - radius - g.y0_m) / g.spacing_m)));
-  int r1 = std::min(g.rows - 1, static_cast<int>(std::floor((y + radius - g.y0_m) / g.spacing_m)));
+  int c0 = std::max(0, ceil_int((x - radius - g.x0_m) / g.spacing_m));
+  int c1 = std::min(g.cols - 1, floor_int((x + radius - g.x0_m) / g.spacing_m));
+  int r0 = std::max(0, ceil_int((y - radius - g.y0_m) / g.spacing_m));
+  int r1 = std::min(g.rows - 1, floor_int((y + radius - g.y0_m) / g.spacing_m));
   const double r2 = radius * radius;
   const int words = s.cm->words_per_row;
   for (int r = r0; r <= r1; ++r) {
