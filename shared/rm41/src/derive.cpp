@@ -44,17 +44,16 @@ float sanitise_ground(float v) {
   return v > 1.0f ? 1.0f : v;
 }
 
+// Counted without branches (a value is never both below 0.1 and above 0.95), which the compilers
+// turn into a few vector compares; the same counts as testing value by value.
 float classify_window(const GroundWindow& window) {
-  uint8_t black = 0;
-  uint8_t white = 0;
-  for (uint8_t step = 0; step < kGroundWindowSteps; ++step) {
-    for (uint8_t j = 0; j < kGroundCount; ++j) {
+  int black = 0;
+  int white = 0;
+  for (int step = 0; step < kGroundWindowSteps; ++step) {
+    for (int j = 0; j < kGroundCount; ++j) {
       const float v = window.values[step][j];
-      if (v < kBlackBelow) {
-        ++black;
-      } else if (v > kWhiteAbove) {
-        ++white;
-      }
+      black += v < kBlackBelow;
+      white += v > kWhiteAbove;
     }
   }
   if (black > kMajority) return 0.0f;
