@@ -240,11 +240,10 @@ struct Window {
 Window window(const World::State& s, int i) {
   const PheromoneGrid& g = s.cm->grid;
   const double reach = rm41::kBlobMaxDistanceCm / 100.0 + 1e-3;
-  return Window{
-      std::max(0, ceil_int((s.x[i] - reach - g.x0_m) / g.spacing_m)),
-      std::min(g.cols - 1, floor_int((s.x[i] + reach - g.x0_m) / g.spacing_m)),
-      std::max(0, ceil_int((s.y[i] - reach - g.y0_m) / g.spacing_m)),
-      std::min(g.rows - 1, floor_int((s.y[i] + reach - g.y0_m) / g.spacing_m))};
+  return Window{std::max(0, ceil_int((s.x[i] - reach - g.x0_m) / g.spacing_m)),
+                std::min(g.cols - 1, floor_int((s.x[i] + reach - g.x0_m) / g.spacing_m)),
+                std::max(0, ceil_int((s.y[i] - reach - g.y0_m) / g.spacing_m)),
+                std::min(g.rows - 1, floor_int((s.y[i] + reach - g.y0_m) / g.spacing_m))};
 }
 
 // Every visible pheromone cell within 4.5..30 cm of robot i, one set bit at a time (any arena).
@@ -401,9 +400,11 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
   const CompiledMission& m = *s.cm;
   const int n = win.c1 - win.c0 + 1, wpr = m.words_per_row;
   alignas(32) float dxs[kMaxWindowCols + kLanes];
-  for (int k = 0; k < (n + kLanes - 1) / kLanes * kLanes; ++k) {
-    dxs[k] = k < n ? static_cast<float>(m.cell_x[win.c0 + k] - s.x[i]) : 1.0f;  // 1 m: out
-  }
+  const double* cell_x = &m.cell_x[win.c0];
+  const double x = s.x[i];
+  int k = 0;
+  for (; k < n; ++k) dxs[k] = static_cast<float>(cell_x[k] - x);      // vectorised by the compiler
+  for (; k < (n + kLanes - 1) / kLanes * kLanes; ++k) dxs[k] = 1.0f;  // padding, 1 m: out
   Shadows shadows;
   shadows_of(occ, shadows);
   Occluders near;
