@@ -130,6 +130,7 @@ double push_out_of_walls(World::State& s, int i) {
   return worst;
 }
 
+// Pushes overlapping pairs apart; robots it moves are marked for the wall check.
 double separate_pairs(World::State& s) {
   double worst = 0;
   const double dmin = 2 * kBodyRadiusM;
@@ -138,6 +139,7 @@ double separate_pairs(World::State& s) {
     double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
     double d2 = dx * dx + dy * dy;
     if (d2 >= dmin * dmin) continue;
+    s.wall_check[i] = s.wall_check[j] = 1;
     double d = std::sqrt(d2);
     double ux = 1, uy = 0;  // coincident centres: separate along +x
     if (d > 1e-12) ux = dx / d, uy = dy / d;
@@ -199,13 +201,26 @@ void move_robots(World::State& s, const rm41::Outputs* outputs) {
   }
 }
 
+// A robot whose last wall check pushed it nowhere and that has not moved since would be pushed
+// nowhere again, so only robots that moved (the step's motion, a pair or a wall push) are checked:
+// the same positions as checking every robot in every sweep.
 void resolve_contacts(World::State& s) {
+  std::fill(s.wall_check.begin(), s.wall_check.end(), uint8_t{1});
+  auto walls = [&s](double& worst) {
+    for (int i = 0; i < s.n; ++i) {
+      if (!s.wall_check[i]) continue;
+      const double pushed = push_out_of_walls(s, i);
+      s.wall_check[i] = pushed > 0;
+      worst = std::max(worst, pushed);
+    }
+  };
   for (int sweep = 0; sweep < kContactSweeps; ++sweep) {
     double worst = separate_pairs(s);
-    for (int i = 0; i < s.n; ++i) worst = std::max(worst, push_out_of_walls(s, i));
+    walls(worst);
     if (worst < kContactTolerance) return;
   }
-  for (int i = 0; i < s.n; ++i) push_out_of_walls(s, i);
+  double ignored = 0;
+  walls(ignored);
 }
 
 }  // namespace phormica::sim

@@ -23,6 +23,7 @@ World::World(std::shared_ptr<const CompiledMission> mission, uint64_t seed, Worl
   size_t n = static_cast<size_t>(s.n);
   for (auto* v : {&s.x, &s.y, &s.hc, &s.hs, &s.px, &s.py}) v->assign(n, 0.0);
   s.ground_window.resize(n);
+  s.wall_check.assign(n, 1);
   for (auto& w : s.ground_window) rm41::reset_ground_window(w);
   s.block_light.assign(s.cm->walls.size(), Light::kOff);
   s.nb_start.assign(n + 1, 0);

@@ -58,6 +58,7 @@ struct World::State {
   // Neighbours within kNeighbourM, rebuilt by begin_step: robot i's in [start[i], start[i + 1]).
   std::vector<int> nb_start, nb;
   std::vector<int> pair_a, pair_b;  // contact candidates
+  std::vector<uint8_t> wall_check;  // per robot: moved since its last wall check found nothing
   // Uniform grid used to find neighbours when the swarm is large.
   std::vector<int> cell_start, cell_robots, robot_cell;
 
