@@ -39,3 +39,13 @@ function(cli_refused status needle)
             "${shown}: expected status ${status} and '${needle}', got ${rc}:\n${o}\n${e}")
   endif()
 endfunction()
+
+# Runs the command after `ranks` under MPIEXEC on that many ranks (as root and oversubscribed, as
+# in a CI container); it must exit with status 0. Leak detection is off: LeakSanitizer would
+# report OpenMPI's own allocations in sanitizer builds.
+function(cli_run_mpi name ranks)
+  cli_run(${name} ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
+          ${MPIEXEC} --allow-run-as-root --oversubscribe -np ${ranks} ${ARGN})
+  set(out "${out}" PARENT_SCOPE)
+  set(err "${err}" PARENT_SCOPE)
+endfunction()

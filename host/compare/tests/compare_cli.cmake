@@ -13,10 +13,7 @@ cli_run(threads-1 ${PHORMICA} compare ${common} -j 1 -o ${OUT}/t1)
 cli_run(threads-2 ${PHORMICA} compare ${common} -j 2 -o ${OUT}/t2)
 set(runs t2)
 if(MPIEXEC)
-  # OpenMPI's own allocations would be reported by LeakSanitizer in sanitizer builds.
-  cli_run(mpi-2 ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
-      ${MPIEXEC} --allow-run-as-root --oversubscribe -np 2
-      ${PHORMICA} compare --mpi ${common} -j 1 -o ${OUT}/m2)
+  cli_run_mpi(mpi-2 2 ${PHORMICA} compare --mpi ${common} -j 1 -o ${OUT}/m2)
   list(APPEND runs m2)
 endif()
 

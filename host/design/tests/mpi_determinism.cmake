@@ -3,20 +3,14 @@
 # Arguments: -DMPIEXEC=mpirun -DPROBE=path -DOUT=dir
 file(MAKE_DIRECTORY ${OUT})
 set(variants threads-1 threads-2 mpi-1x1 mpi-2x1 mpi-3x2)
+include(${CMAKE_CURRENT_LIST_DIR}/../../../cmake/cli_checks.cmake)
 foreach(v ${variants})
   file(REMOVE ${OUT}/${v}.txt)
   if(v MATCHES "^threads-([0-9]+)$")
-    set(cmd ${PROBE} --backend threads --threads ${CMAKE_MATCH_1} --out ${OUT}/${v}.txt)
+    cli_run(${v} ${PROBE} --backend threads --threads ${CMAKE_MATCH_1} --out ${OUT}/${v}.txt)
   elseif(v MATCHES "^mpi-([0-9]+)x([0-9]+)$")
-    # OpenMPI's own allocations would be reported by LeakSanitizer in sanitizer builds.
-    set(cmd ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
-        ${MPIEXEC} --allow-run-as-root --oversubscribe -np ${CMAKE_MATCH_1}
-        ${PROBE} --backend mpi --threads ${CMAKE_MATCH_2} --out ${OUT}/${v}.txt)
-  endif()
-  execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-                  TIMEOUT 240)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${v} failed (${rc}):\n${out}\n${err}")
+    cli_run_mpi(${v} ${CMAKE_MATCH_1}
+                ${PROBE} --backend mpi --threads ${CMAKE_MATCH_2} --out ${OUT}/${v}.txt)
   endif()
   message(STATUS "${v}: ${out}")
 endforeach()
