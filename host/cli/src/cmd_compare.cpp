@@ -2,9 +2,7 @@
 // designs per method and mission, evaluation on common unseen seeds, paired Wilcoxon tests per
 // mission, a Friedman test across missions, box, rank and module-usage plots and a summary.
 #include <fmt/format.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
