@@ -364,10 +364,8 @@ RowsFn pick_rows(CameraKernel k) {
   return __builtin_cpu_supports("avx2") ? rows_avx2_entry : rows_baseline_entry;
 }
 
-std::atomic<RowsFn>& rows_fn() {
-  static std::atomic<RowsFn> fn{pick_rows(CameraKernel::kBest)};
-  return fn;
-}
+// Chosen once at start-up (no initialisation guard on the camera's path).
+std::atomic<RowsFn> g_rows{pick_rows(CameraKernel::kBest)};
 
 void add_lanes(const Lanes8& L, Acc& a) {
   float ox[kLanes], oy[kLanes], nx[kLanes], ny[kLanes];
@@ -409,7 +407,7 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
   shadows_of(occ, shadows);
   Occluders near;
   Lanes8 L;
-  const RowsFn rows = rows_fn().load(std::memory_order_relaxed);
+  const RowsFn rows = g_rows.load(std::memory_order_relaxed);
   for (int r = win.r0; r <= win.r1; ++r) {
     const size_t row = static_cast<size_t>(r) * wpr;
     uint64_t bits = window_bits(&s.phe.mask[row], wpr, win.c0, n);
@@ -477,7 +475,7 @@ void camera_summary(const World::State& s, int i, const Needs& needs,
 
 bool set_camera_kernel(CameraKernel kernel) {
 #if defined(__x86_64__) && defined(__SSE2__)
-  rows_fn().store(pick_rows(kernel), std::memory_order_relaxed);
+  g_rows.store(pick_rows(kernel), std::memory_order_relaxed);
   return true;
 #else
   return kernel == CameraKernel::kBest;  // one scalar scan only
