@@ -4,7 +4,11 @@
 // e-puck geometry), 0.05 m long, against wall rectangles and robot discs (the sensors sit 0.032 m
 // above the ground, under the 0.1 m walls and within the 0.076 m bodies, so the plane is exact).
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#if defined(__x86_64__) && defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 #include "phormica/sim/rng.h"
 #include "world_state.h"
@@ -90,15 +94,126 @@ float floor_value(const Mission& m, double x, double y) {
   return v;
 }
 
+// std::clamp(v, 0.0, 1.0), signed zeros and NaN included, without branches: noisy readings of 0
+// and 1 fall on either side of the bounds at random, so a branch per value would be mispredicted
+// half of the time (and the compiler keeps one for std::max with 0). maxsd(0, v) is 0 > v ? 0 : v
+// and minsd(1, m) is 1 < m ? 1 : m, the very expressions of std::max(v, 0.0) and std::min(m, 1.0).
+inline double clamp01(double v) {
+#if defined(__x86_64__) && defined(__SSE2__)
+  return _mm_cvtsd_f64(_mm_min_sd(_mm_set_sd(1.0), _mm_max_sd(_mm_set_sd(0.0), _mm_set_sd(v))));
+#else
+  return std::min(std::max(v, 0.0), 1.0);
+#endif
+}
+
 void add_uniform_noise(const World::State& s, uint64_t stream_key, int robot, double range,
                        float* v, int count) {
   if (!s.noise || range <= 0) return;
   Rng rng(keyed_seed(stream_key, static_cast<uint32_t>(robot), static_cast<uint32_t>(s.t + 1)));
   for (int k = 0; k < count; ++k) {
     double noisy = v[k] + range * (2 * rng.uniform() - 1);
-    v[k] = static_cast<float>(std::clamp(noisy, 0.0, 1.0));
+    v[k] = static_cast<float>(clamp01(noisy));
   }
 }
+
+// The obstacles one robot's rays can reach, and its pose.
+constexpr int kMaxRayWalls = 64, kMaxRayDiscs = 64;
+struct RayScene {
+  double x = 0, y = 0, c = 1, sn = 0;
+  const WallBox* walls[kMaxRayWalls];
+  double qx[kMaxRayDiscs], qy[kMaxRayDiscs];
+  int wall_count = 0, disc_count = 0;
+};
+
+// The distance along each ray to the nearest obstacle, or kMiss: ray by ray (any target).
+void rays_scalar(const RayScene& q, double out[rm41::kProximityCount]) {
+  for (int k = 0; k < rm41::kProximityCount; ++k) {
+    double ux = q.c * kRays.c[k] - q.sn * kRays.s[k], uy = q.sn * kRays.c[k] + q.c * kRays.s[k];
+    double ox = q.x + kProximityRingM * ux, oy = q.y + kProximityRingM * uy;
+    double best = kMiss;
+    for (int w = 0; w < q.wall_count; ++w) {
+      best = std::min(best, ray_box(*q.walls[w], ox, oy, ux, uy, kProximityRangeM));
+    }
+    for (int j = 0; j < q.disc_count; ++j) {
+      best = std::min(best,
+                      ray_disc(q.qx[j], q.qy[j], kBodyRadiusM, ox, oy, ux, uy, kProximityRangeM));
+    }
+    out[k] = best;
+  }
+}
+
+using RaysFn = void (*)(const RayScene&, double*);
+
+// The rays 4 at a time (proximity_rays.inc), for the baseline and for AVX2; both give the bits
+// of rays_scalar.
+#if defined(__x86_64__) && defined(__SSE2__)
+static_assert(rm41::kProximityCount == 8, "two groups of 4 rays");
+typedef double D4 __attribute__((vector_size(32)));
+typedef int64_t M4 __attribute__((vector_size(32)));
+
+// |v| lane by lane.
+#define PROXIMITY_ABS4(v) reinterpret_cast<D4>(reinterpret_cast<M4>(v) & kAbsMask4)
+
+inline void sqrt4_sse(D4& out, const D4& in) {
+  __m128d h[2];
+  __builtin_memcpy(h, &in, sizeof h);
+  h[0] = _mm_sqrt_pd(h[0]), h[1] = _mm_sqrt_pd(h[1]);
+  __builtin_memcpy(&out, h, sizeof h);
+}
+inline bool any4_sse(const M4& m) {
+  __m128i h[2];
+  __builtin_memcpy(h, &m, sizeof h);
+  return _mm_movemask_epi8(_mm_or_si128(h[0], h[1])) != 0;
+}
+#define PROXIMITY_RAYS_NAME rays_baseline_kernel
+#define PROXIMITY_SQRT4(out, in) sqrt4_sse(out, in)
+#define PROXIMITY_ANY4(m) any4_sse(m)
+#include "proximity_rays.inc"
+#undef PROXIMITY_RAYS_NAME
+#undef PROXIMITY_SQRT4
+#undef PROXIMITY_ANY4
+void rays_baseline(const RayScene& q, double out[rm41::kProximityCount]) {
+  rays_baseline_kernel(q, 0, out);
+  rays_baseline_kernel(q, 4, out);
+}
+
+#pragma GCC push_options
+#pragma GCC target("avx2")  // not "fma": no fused operations, the same roundings as baseline
+inline void sqrt4_avx(D4& out, const D4& in) {
+  out = _mm256_sqrt_pd(in);
+}
+inline bool any4_avx(const M4& m) {
+  return _mm256_movemask_pd(reinterpret_cast<__m256d>(m)) != 0;
+}
+#define PROXIMITY_RAYS_NAME rays_avx2_kernel
+#define PROXIMITY_SQRT4(out, in) sqrt4_avx(out, in)
+#define PROXIMITY_ANY4(m) any4_avx(m)
+#include "proximity_rays.inc"
+#undef PROXIMITY_RAYS_NAME
+#undef PROXIMITY_SQRT4
+#undef PROXIMITY_ANY4
+#undef PROXIMITY_ABS4
+void rays_avx2(const RayScene& q, double out[rm41::kProximityCount]) {
+  rays_avx2_kernel(q, 0, out);
+  rays_avx2_kernel(q, 4, out);
+}
+#pragma GCC pop_options
+
+RaysFn pick_rays(RayKernel k) {
+  if (k == RayKernel::kScalar) return rays_scalar;
+  if (k == RayKernel::kBaseline) return rays_baseline;
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") ? rays_avx2 : rays_baseline;
+}
+#else
+RaysFn pick_rays(RayKernel) {
+  return rays_scalar;
+}
+#endif
+
+// Chosen once at start-up (no initialisation guard on the sensors' path).
+const RaysFn g_rays_best = pick_rays(RayKernel::kBest);
+std::atomic<RaysFn> g_rays{g_rays_best};
 
 }  // namespace
 
@@ -109,7 +224,7 @@ double proximity_ray_angle(int k) {
 float proximity_reading(double d) {
   if (d > kProximityRangeM) return 0.0f;
   double v = 298.701 * d * d - 36.8961 * d + 1.08212;
-  return static_cast<float>(std::clamp(v, 0.0, 1.0));
+  return static_cast<float>(clamp01(v));
 }
 
 void proximity(const World::State& s, int i, bool needed, float out[rm41::kProximityCount]) {
@@ -117,40 +232,35 @@ void proximity(const World::State& s, int i, bool needed, float out[rm41::kProxi
   if (!needed) return;
   const uint16_t *gb, *ge;
   s.cm->walls_near(s.x[i], s.y[i], gb, ge);
-  uint16_t walls[64];  // the grid cell's walls that a ray can actually reach
-  int wall_count = 0;
-  for (const uint16_t* w = gb; w != ge && wall_count < 64; ++w) {
+  RayScene q;
+  for (const uint16_t* w = gb; w != ge && q.wall_count < kMaxRayWalls; ++w) {
+    // Only the walls that a ray can actually reach.
     if (box_distance2(s.cm->walls[*w], s.x[i], s.y[i]) < kWallKeep2) {
-      walls[wall_count++] = *w;
+      q.walls[q.wall_count++] = &s.cm->walls[*w];
     }
   }
-  const uint16_t *wb = walls, *we = walls + wall_count;
-  int near[64];
-  int near_count = 0;
-  for (int q = s.nb_start[i]; q < s.nb_start[i + 1] && near_count < 64; ++q) {
-    int j = s.nb[q];
+  for (int k = s.nb_start[i]; k < s.nb_start[i + 1] && q.disc_count < kMaxRayDiscs; ++k) {
+    int j = s.nb[k];
     double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
-    if (dx * dx + dy * dy < kRayReachM * kRayReachM) near[near_count++] = j;
-  }
-  if (wb != we || near_count > 0) {
-    const double c = s.hc[i], sn = s.hs[i];
-    for (int k = 0; k < rm41::kProximityCount; ++k) {
-      double ux = c * kRays.c[k] - sn * kRays.s[k], uy = sn * kRays.c[k] + c * kRays.s[k];
-      double ox = s.x[i] + kProximityRingM * ux, oy = s.y[i] + kProximityRingM * uy;
-      double best = kMiss;
-      for (const uint16_t* w = wb; w != we; ++w) {
-        best = std::min(best, ray_box(s.cm->walls[*w], ox, oy, ux, uy, kProximityRangeM));
-      }
-      for (int q = 0; q < near_count; ++q) {
-        int j = near[q];
-        best = std::min(best,
-                        ray_disc(s.x[j], s.y[j], kBodyRadiusM, ox, oy, ux, uy, kProximityRangeM));
-      }
-      out[k] = proximity_reading(best);
+    if (dx * dx + dy * dy < kRayReachM * kRayReachM) {
+      q.qx[q.disc_count] = s.x[j];
+      q.qy[q.disc_count++] = s.y[j];
     }
+  }
+  if (q.wall_count > 0 || q.disc_count > 0) {
+    q.x = s.x[i], q.y = s.y[i], q.c = s.hc[i], q.sn = s.hs[i];
+    double best[rm41::kProximityCount];
+    g_rays.load(std::memory_order_relaxed)(q, best);
+    for (int k = 0; k < rm41::kProximityCount; ++k) out[k] = proximity_reading(best[k]);
   }
   add_uniform_noise(s, s.key_proximity, i, s.cm->mission.noise.proximity_range, out,
                     rm41::kProximityCount);
+}
+
+bool set_ray_kernel(RayKernel kernel) {
+  const RaysFn fn = pick_rays(kernel);
+  g_rays.store(fn, std::memory_order_relaxed);
+  return kernel == RayKernel::kBest || fn != g_rays_best;
 }
 
 void ground(const World::State& s, int i, float out[rm41::kGroundCount]) {

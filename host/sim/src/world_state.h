@@ -87,6 +87,12 @@ uint16_t camera_blobs(const World::State& s, int robot, rm41::Blob* out, uint16_
 // whether the kernel asked for is the one now in use (kBest always is).
 enum class CameraKernel { kBest, kBaseline };
 bool set_camera_kernel(CameraKernel kernel);
+// The proximity rays' kernel: all 8 rays at once with the best vector unit the processor has,
+// with the baseline one, or ray by ray. All give the same bits; tests compare them.
+// Process-wide; returns false when the kernel asked for is the best one anyway (nothing to
+// compare), as the baseline is on a processor without AVX2.
+enum class RayKernel { kBest, kBaseline, kScalar };
+bool set_ray_kernel(RayKernel kernel);
 void score_step(World::State& s);
 
 }  // namespace phormica::sim

@@ -2,8 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "phormica/sim/rng.h"
 
 #include "test_util.h"
+#include "world_state.h"
 
 namespace phormica::sim {
 namespace {
@@ -75,6 +80,49 @@ TEST(Proximity, NoiseIsUniformFivePercentClipped) {
   EXPECT_GT(hi, 0.4636784 + 0.04);
   EXPECT_EQ(lo0, 0.0);  // nothing seen: noise clipped at 0
   EXPECT_GT(hi0, 0.04);
+}
+
+// The vector ray kernels against the ray-by-ray one, bit for bit, on crowds dropped anywhere in
+// the arena's bounding box (by walls, in corners, bodies overlapping: every branch of the ray
+// tests, including rays that start inside a wall or another robot).
+TEST(Proximity, RayKernelsGiveTheSameBits) {
+  struct Restore {
+    ~Restore() { set_ray_kernel(RayKernel::kBest); }
+  } restore;
+  int hits = 0, inside = 0, kernels = 0;
+  for (const char* name : {"decision_making", "rendezvous_point_gate", "scal_stop_s_22"}) {
+    SCOPED_TRACE(name);
+    auto cm = test::builtin(name);
+    Rng rng(42);
+    for (int trial = 0; trial < 300; ++trial) {
+      World w(cm, 1, WorldOptions{false});
+      const double cx = rng.uniform(cm->min_x, cm->max_x), cy = rng.uniform(cm->min_y, cm->max_y);
+      std::vector<Pose> poses;
+      for (int i = 0; i < w.robots(); ++i) {
+        poses.push_back(Pose{cx + rng.uniform(-0.12, 0.12), cy + rng.uniform(-0.12, 0.12),
+                             rng.uniform(-M_PI, M_PI)});
+      }
+      w.place(poses);
+      w.begin_step();
+      for (int i = 0; i < w.robots(); ++i) {
+        rm41::Perception want{};
+        ASSERT_TRUE(set_ray_kernel(RayKernel::kScalar));
+        w.perceive(i, Needs{}, want);
+        for (RayKernel k : {RayKernel::kBaseline, RayKernel::kBest}) {
+          if (!set_ray_kernel(k)) continue;  // the same as the scalar one here
+          ++kernels;
+          rm41::Perception got{};
+          w.perceive(i, Needs{}, got);
+          EXPECT_EQ(std::memcmp(want.proximity, got.proximity, sizeof got.proximity), 0)
+              << "trial " << trial << " robot " << i;
+        }
+        for (float v : want.proximity) hits += v > 0, inside += v == 1.0f;
+      }
+    }
+  }
+  EXPECT_GT(kernels, 0);
+  EXPECT_GT(hits, 3000);  // the crowds do exercise the rays
+  EXPECT_GT(inside, 100);
 }
 
 const char* kPatch =

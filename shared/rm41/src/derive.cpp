@@ -3,6 +3,10 @@
 
 #include "phormica/rm41/dmath.h"
 
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
+
 namespace phormica {
 namespace rm41 {
 namespace {
@@ -31,10 +35,17 @@ constexpr float kBlobMaxCm = static_cast<float>(kBlobMaxDistanceCm);
 // so for a float angle a <= 0.26f is the same test as a <= 0.26.
 constexpr float kNarrowHalfAngle = 0.26f;
 
-// Readings outside [0, 1] are clamped; NaN proximity reads as 0 (nothing seen).
+// Readings outside [0, 1] are clamped; NaN proximity reads as 0 (nothing seen). Noisy readings of
+// nothing are 0 or a little above at random, so on x86 this is maxss and minss instead of
+// branches the processor would mispredict: maxss(v, 0) is v > 0 ? v : 0 (0 for NaN and -0) and
+// minss(1, m) is 1 < m ? 1 : m, the expressions below.
 float sanitise_proximity(float v) {
+#if defined(__SSE__)
+  return _mm_cvtss_f32(_mm_min_ss(_mm_set_ss(1.0f), _mm_max_ss(_mm_set_ss(v), _mm_setzero_ps())));
+#else
   if (!(v > 0.0f)) return 0.0f;
   return v > 1.0f ? 1.0f : v;
+#endif
 }
 
 // NaN ground reads as 0.5: neither black nor white.
