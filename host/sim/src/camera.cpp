@@ -69,14 +69,17 @@ void shadows_of(const Occluders& o, Shadows& out) {
 
 // The occluders whose shadow reaches the row at dy, with their x extents.
 void row_occluders(const Occluders& o, const Shadows& sh, float dy, Occluders& out) {
-  out.count = 0;
+  // Written unconditionally and kept by advancing the count: which occluders reach a row is
+  // data that a branch would mispredict.
+  int n = 0;
   for (int k = 0; k < o.count; ++k) {
-    if (dy < sh.y0[k] || dy > sh.y1[k]) continue;
-    out.ux[out.count] = o.ux[k];
-    out.uy[out.count] = o.uy[k];
-    out.x0[out.count] = sh.x0[k];
-    out.x1[out.count++] = sh.x1[k];
+    out.ux[n] = o.ux[k];
+    out.uy[n] = o.uy[k];
+    out.x0[n] = sh.x0[k];
+    out.x1[n] = sh.x1[k];
+    n += dy >= sh.y0[k] && dy <= sh.y1[k];
   }
+  out.count = n;
 }
 
 // Whether any occluder's disc meets the 2D segment [t0 v, v] (v = target - camera).
@@ -367,6 +370,14 @@ RowsFn pick_rows(CameraKernel k) {
 // Chosen once at start-up (no initialisation guard on the camera's path).
 std::atomic<RowsFn> g_rows{pick_rows(CameraKernel::kBest)};
 
+bool any_lane(const I8& counts) {
+  int32_t n[kLanes];
+  __builtin_memcpy(n, &counts, sizeof n);
+  int32_t any = 0;
+  for (int32_t v : n) any |= v;
+  return any != 0;
+}
+
 void add_lanes(const Lanes8& L, Acc& a) {
   float ox[kLanes], oy[kLanes], nx[kLanes], ny[kLanes];
   int32_t no[kLanes], nn[kLanes];
@@ -417,11 +428,8 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
     const float dy = static_cast<float>(m.cell_y[r] - s.y[i]);
     row_occluders(occ, shadows, dy, near);
     rows(dxs, dy, bits, near, c, sn, L);
-    if (!mode.full) {
-      Acc partial;
-      add_lanes(L, partial);
-      if (mode.done(partial)) break;
-    }
+    // Presence only: a count is above 0 exactly when one of its lanes is.
+    if (!mode.full && (!mode.omni || any_lane(L.no)) && (!mode.narrow || any_lane(L.nn))) break;
   }
   add_lanes(L, a);
 }

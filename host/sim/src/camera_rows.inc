@@ -27,12 +27,14 @@ static inline void CAMERA_ROWS_NAME(const float* dxs, float dy, uint64_t bits,
     F8 dx;
     __builtin_memcpy(&dx, p, sizeof dx);
     const F8 d2 = dx * dx + dy2;
+    I8 ok = ((I8{} + byte) & lane_bit) != 0;
+    // Groups whose cells are all surely out of range are skipped on d2 alone: a branch that does
+    // not wait for the square root. The exact test on dcm below decides every other cell.
+    if (!CAMERA_ANY8(ok & (d2 >= kInnerSkip2) & (d2 <= kOuterSkip2))) continue;
     F8 d;
     CAMERA_SQRT8(d, d2);
     const F8 dcm = d * 100.0f;
-    I8 ok = ((I8{} + byte) & lane_bit) != 0;
     ok &= (dcm >= kMin) & (dcm <= kMax);
-    if (!CAMERA_ANY8(ok)) continue;
     // hidden_by_robots, lane by lane; occluders whose floor shadow misses the group's x range
     // [p[0], p[7]] (padding lanes hold 1 m, beyond every shadow) cannot hide any of its cells.
     const float lo = p[0], hi = p[7] > p[0] ? p[7] : p[0];
