@@ -46,10 +46,11 @@ void add_neighbour_all_pairs(World::State& s) {
     for (int j = i + 1; j < s.n; ++j) {
       double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
       double d2 = dx * dx + dy * dy;
-      if (d2 >= r2) continue;
-      near[i] |= uint32_t{1} << j, near[j] |= uint32_t{1} << i;
-      total += 2;
-      if (d2 < c2) touch[i] |= uint32_t{1} << j;
+      // Without branches: which pairs are near is data a branch would mispredict.
+      const uint32_t is_near = !(d2 >= r2), is_touch = is_near & (d2 < c2);
+      near[i] |= is_near << j, near[j] |= is_near << i;
+      total += 2 * static_cast<int>(is_near);
+      touch[i] |= is_touch << j;
     }
   }
   s.nb.resize(static_cast<size_t>(total));

@@ -222,9 +222,15 @@ double proximity_ray_angle(int k) {
 }
 
 float proximity_reading(double d) {
-  if (d > kProximityRangeM) return 0.0f;
-  double v = 298.701 * d * d - 36.8961 * d + 1.08212;
-  return static_cast<float>(clamp01(v));
+  const double v = clamp01(298.701 * d * d - 36.8961 * d + 1.08212);
+#if defined(__x86_64__) && defined(__SSE2__)
+  // Both outcomes computed, then masked: whether a ray hit is data (kMiss gives a large but
+  // finite polynomial, discarded); the compiler keeps a branch for the plain expression.
+  const __m128d keep = _mm_cmpngt_sd(_mm_set_sd(d), _mm_set_sd(kProximityRangeM));
+  return static_cast<float>(_mm_cvtsd_f64(_mm_and_pd(keep, _mm_set_sd(v))));
+#else
+  return d > kProximityRangeM ? 0.0f : static_cast<float>(v);
+#endif
 }
 
 void proximity(const World::State& s, int i, bool needed, float out[rm41::kProximityCount]) {
