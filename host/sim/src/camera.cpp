@@ -169,15 +169,18 @@ struct Acc {
   uint16_t n_omni = 0, n_narrow = 0;
 };
 
-// What to compute for one colour: the full summary, or only whether a blob exists (omni and/or
-// narrow); presence scans stop at the first blob that answers.
+// What to compute for one colour: the sums (and counts) of the omni and / or narrow window, and
+// whether a blob exists in either; presence-only scans stop at the first blob that answers.
 struct Mode {
-  bool full, omni, narrow;
+  bool sums_omni, sums_narrow, omni, narrow;  // omni, narrow: presence
+  bool sums() const { return sums_omni || sums_narrow; }
   bool done(const Acc& a) const {
-    return !full && (!omni || a.n_omni > 0) && (!narrow || a.n_narrow > 0);
+    return !sums() && (!omni || a.n_omni > 0) && (!narrow || a.n_narrow > 0);
   }
-  // Only narrow presence asked: blobs outside the window can be skipped before the costly tests.
-  bool narrow_only() const { return !full && !omni; }
+  // Nothing asked of the omni window: blobs outside the narrow one can be skipped before the
+  // costly tests.
+  bool narrow_only() const { return !sums_omni && !omni; }
+  bool needs_narrow() const { return sums_narrow || narrow; }
 };
 
 inline bool in_narrow(float dx, float dy, float c, float s) {
@@ -196,17 +199,21 @@ inline void accumulate(Acc& a, float dx, float dy, float d, float dcm, float c, 
   }
 }
 
+// A window without sums asked reads no sums and a count of 0 or 1 (presence) or 0.
 void finish(const Acc& a, const Mode& mode, float c, float s, rm41::ColourSummary& out) {
-  if (!mode.full) {  // presence only: counts 0 or 1, no sums
-    out = rm41::ColourSummary{};
+  out = rm41::ColourSummary{};
+  if (mode.sums_omni) {
+    out.sum_omni = rm41::Vec2{a.ox * c + a.oy * s, a.oy * c - a.ox * s};
+    out.count_omni = a.n_omni;
+  } else {
     out.count_omni = mode.omni && a.n_omni > 0;
-    out.count_narrow = mode.narrow && a.n_narrow > 0;
-    return;
   }
-  out.sum_omni = rm41::Vec2{a.ox * c + a.oy * s, a.oy * c - a.ox * s};
-  out.sum_narrow = rm41::Vec2{a.nx, a.ny};
-  out.count_omni = a.n_omni;
-  out.count_narrow = a.n_narrow;
+  if (mode.sums_narrow) {
+    out.sum_narrow = rm41::Vec2{a.nx, a.ny};
+    out.count_narrow = a.n_narrow;
+  } else {
+    out.count_narrow = mode.narrow && a.n_narrow > 0;
+  }
 }
 
 inline bool in_range(float dcm) {
@@ -348,27 +355,26 @@ inline bool any8_avx(const I8& m) {
 #undef CAMERA_ROWS_NAME
 #undef CAMERA_SQRT8
 #undef CAMERA_ANY8
-void rows_avx2_entry(const float* dxs, float dy, uint64_t bits, const Occluders& near, float c,
-                     float sn, Lanes8& acc) {
-  rows_avx2(dxs, dy, bits, near, c, sn, acc);
-}
+// The three variants (both windows, omni only, narrow only) of each build.
+using RowsFn = void (*)(const float*, float, uint64_t, const Occluders&, float, float, Lanes8&);
+struct RowsKernels {
+  RowsFn both, omni, narrow;
+};
+constexpr RowsKernels kRowsAvx2{rows_avx2<true, true>, rows_avx2<true, false>,
+                                rows_avx2<false, true>};
 #pragma GCC pop_options
 
-void rows_baseline_entry(const float* dxs, float dy, uint64_t bits, const Occluders& near, float c,
-                         float sn, Lanes8& acc) {
-  rows_baseline(dxs, dy, bits, near, c, sn, acc);
-}
+constexpr RowsKernels kRowsBaseline{rows_baseline<true, true>, rows_baseline<true, false>,
+                                    rows_baseline<false, true>};
 
-using RowsFn = void (*)(const float*, float, uint64_t, const Occluders&, float, float, Lanes8&);
-
-RowsFn pick_rows(CameraKernel k) {
-  if (k == CameraKernel::kBaseline) return rows_baseline_entry;
+const RowsKernels* pick_rows(CameraKernel k) {
+  if (k == CameraKernel::kBaseline) return &kRowsBaseline;
   __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2") ? rows_avx2_entry : rows_baseline_entry;
+  return __builtin_cpu_supports("avx2") ? &kRowsAvx2 : &kRowsBaseline;
 }
 
 // Chosen once at start-up (no initialisation guard on the camera's path).
-std::atomic<RowsFn> g_rows{pick_rows(CameraKernel::kBest)};
+std::atomic<const RowsKernels*> g_rows{pick_rows(CameraKernel::kBest)};
 
 bool any_lane(const I8& counts) {
   int32_t n[kLanes];
@@ -418,7 +424,9 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
   shadows_of(occ, shadows);
   Occluders near;
   Lanes8 L;
-  const RowsFn rows = g_rows.load(std::memory_order_relaxed);
+  const RowsKernels& kernels = *g_rows.load(std::memory_order_relaxed);
+  const RowsFn rows =
+      !mode.narrow_only() ? (mode.needs_narrow() ? kernels.both : kernels.omni) : kernels.narrow;
   for (int r = win.r0; r <= win.r1; ++r) {
     const size_t row = static_cast<size_t>(r) * wpr;
     uint64_t bits = window_bits(&s.phe.mask[row], wpr, win.c0, n);
@@ -429,7 +437,7 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
     row_occluders(occ, shadows, dy, near);
     rows(dxs, dy, bits, near, c, sn, L);
     // Presence only: a count is above 0 exactly when one of its lanes is.
-    if (!mode.full && (!mode.omni || any_lane(L.no)) && (!mode.narrow || any_lane(L.nn))) break;
+    if (!mode.sums() && (!mode.omni || any_lane(L.no)) && (!mode.narrow || any_lane(L.nn))) break;
   }
   add_lanes(L, a);
 }
@@ -464,7 +472,8 @@ bool push_blob(rm41::Blob* out, uint16_t capacity, uint16_t& count, int colour, 
 void camera_summary(const World::State& s, int i, const Needs& needs,
                     rm41::ColourSummary out[rm41::kColourCount]) {
   for (int k = 0; k < rm41::kColourCount; ++k) out[k] = rm41::ColourSummary{};
-  const uint8_t any = needs.colours | needs.detect_omni | needs.detect_narrow;
+  const uint8_t any =
+      needs.colours | needs.detect_omni | needs.detect_narrow | needs.sums_omni | needs.sums_narrow;
   if (any == 0) return;
   Occluders occ;
   gather_occluders(s, i, false, occ);
@@ -472,8 +481,9 @@ void camera_summary(const World::State& s, int i, const Needs& needs,
   for (int k = 0; k < rm41::kColourCount; ++k) {
     const uint8_t bit = static_cast<uint8_t>(1u << k);
     if (!(any & bit)) continue;
-    Mode mode{(needs.colours & bit) != 0, (needs.detect_omni & bit) != 0,
-              (needs.detect_narrow & bit) != 0};
+    const bool both = (needs.colours & bit) != 0;
+    Mode mode{both || (needs.sums_omni & bit) != 0, both || (needs.sums_narrow & bit) != 0,
+              (needs.detect_omni & bit) != 0, (needs.detect_narrow & bit) != 0};
     Acc a;
     summarise_leds(s, i, k, occ, c, sn, mode, a);
     if (k == kMagenta && !mode.done(a)) summarise_cells(s, i, occ, c, sn, mode, a);

@@ -7,10 +7,15 @@
 // Before including: CAMERA_ROWS_NAME (the function's name), CAMERA_SQRT8(out, in) (lane-wise IEEE
 // square root of an F8), CAMERA_ANY8(m) (whether a lane of an I8 mask is set).
 
-// The lanes of `act` (cells of the 8-group at dxs) that count: in 4.5..30 cm, not hidden by an
-// occluder in `near`; their contributions are added to `acc` lane by lane (camera.cpp, Lanes8).
+// The cells of the row (bits: window columns, 8-groups at dxs) that count: in 4.5..30 cm, not
+// hidden by an occluder in `near`; their contributions are added to `acc` lane by lane
+// (camera.cpp, Lanes8). kOmni, kNarrow: which window's sums and counts are wanted; with the omni
+// window not wanted, cells outside the narrow one are dropped first (before the square root), and
+// groups without one are skipped; they would only have added zeros to the narrow sums.
+template <bool kOmni, bool kNarrow>
 static inline void CAMERA_ROWS_NAME(const float* dxs, float dy, uint64_t bits,
                                     const Occluders& near, float c, float sn, Lanes8& acc) {
+  static_assert(kOmni || kNarrow, "one window at least");
   const float t0 = static_cast<float>(kFloorT0);
   const float kMin = static_cast<float>(rm41::kBlobMinDistanceCm);
   const float kMax = static_cast<float>(rm41::kBlobMaxDistanceCm);
@@ -31,6 +36,14 @@ static inline void CAMERA_ROWS_NAME(const float* dxs, float dy, uint64_t bits,
     // Groups whose cells are all surely out of range are skipped on d2 alone: a branch that does
     // not wait for the square root. The exact test on dcm below decides every other cell.
     if (!CAMERA_ANY8(ok & (d2 >= kInnerSkip2) & (d2 <= kOuterSkip2))) continue;
+    const F8 xr = dx * c + dysn;
+    const F8 yr = dyc - dx * sn;
+    const F8 abs_yr = reinterpret_cast<F8>(reinterpret_cast<I8>(yr) & abs_mask);
+    const I8 narrow_lane = (xr > 0.0f) & (abs_yr <= kTanNarrow * xr);
+    if (!kOmni) {
+      ok &= narrow_lane;
+      if (!CAMERA_ANY8(ok)) continue;
+    }
     F8 d;
     CAMERA_SQRT8(d, d2);
     const F8 dcm = d * 100.0f;
@@ -58,17 +71,18 @@ static inline void CAMERA_ROWS_NAME(const float* dxs, float dy, uint64_t bits,
     }
     if (!CAMERA_ANY8(ok)) continue;
     const F8 w = reinterpret_cast<F8>(reinterpret_cast<I8>(1.0f / ((dcm + 1.0f) * d)) & ok);
-    ox += w * dx;
-    oy += w * dy;
-    no -= ok;
-    const F8 xr = dx * c + dysn;
-    const F8 yr = dyc - dx * sn;
-    const F8 abs_yr = reinterpret_cast<F8>(reinterpret_cast<I8>(yr) & abs_mask);
-    const I8 nar = ok & (xr > 0.0f) & (abs_yr <= kTanNarrow * xr);
-    const F8 wn = reinterpret_cast<F8>(reinterpret_cast<I8>(w) & nar);
-    nx += wn * xr;
-    ny += wn * yr;
-    nn -= nar;
+    if (kOmni) {
+      ox += w * dx;
+      oy += w * dy;
+      no -= ok;
+    }
+    if (kNarrow) {
+      const I8 nar = ok & narrow_lane;
+      const F8 wn = reinterpret_cast<F8>(reinterpret_cast<I8>(w) & nar);
+      nx += wn * xr;
+      ny += wn * yr;
+      nn -= nar;
+    }
   }
   acc.ox = ox, acc.oy = oy, acc.nx = nx, acc.ny = ny, acc.no = no, acc.nn = nn;
 }

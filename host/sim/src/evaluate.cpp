@@ -58,12 +58,13 @@ Needs needs_of_state(const pfsm::Pfsm& pfsm, int state) {
     case pfsm::Behaviour::kGoToColour:
     case pfsm::Behaviour::kAvoidColour:
       n.proximity = true;
-      n.colours |= colour_bit(st.colour);
+      (st.fov == pfsm::Fov::kNarrow ? n.sums_narrow : n.sums_omni) |= colour_bit(st.colour);
       break;
     case pfsm::Behaviour::kGoToPheromone:
     case pfsm::Behaviour::kAvoidPheromone:
       n.proximity = true;
-      n.colours |= colour_bit(rm41::kPheromoneColour);
+      (st.fov == pfsm::Fov::kNarrow ? n.sums_narrow : n.sums_omni) |=
+          colour_bit(rm41::kPheromoneColour);
       break;
     case pfsm::Behaviour::kStop:
     case pfsm::Behaviour::kWaggle:

@@ -64,13 +64,14 @@ TEST(Evaluate, SameHashWhileOtherRunsGoOnInOtherThreads) {
 }
 
 TEST(Evaluate, LazyPerceptionChangesNothing) {
-  auto blob = samples::four_state_pheromone();
-  for (const char* name : {"decision_making", "stop", "rendezvous_point_gate"}) {
-    auto m = test::builtin(name);
-    for (uint64_t seed : {1, 2, 3}) {
-      EXPECT_EQ(run_hash(m, blob, seed, EvalOptions{true, true}),
-                run_hash(m, blob, seed, EvalOptions{true, false}))
-          << name << " seed " << seed;
+  for (const auto& blob : {samples::four_state_pheromone(), samples::mixed_fov()}) {
+    for (const char* name : {"decision_making", "stop", "rendezvous_point_gate"}) {
+      auto m = test::builtin(name);
+      for (uint64_t seed : {1, 2, 3}) {
+        EXPECT_EQ(run_hash(m, blob, seed, EvalOptions{true, true}),
+                  run_hash(m, blob, seed, EvalOptions{true, false}))
+            << name << " seed " << seed << " blob of " << blob.size() << " bytes";
+      }
     }
   }
 }

@@ -79,4 +79,37 @@ inline std::vector<uint8_t> four_state_pheromone() {
   return encode_or_throw(c);
 }
 
+// Go-to and avoid behaviours on either window, with presence conditions on both: exercises the
+// camera's one-window scans (lazy perception reads only the window of each behaviour's fov).
+inline std::vector<uint8_t> mixed_fov() {
+  using B = pfsm::Behaviour;
+  using C = pfsm::Condition;
+  using F = pfsm::Fov;
+  pfsm::Controller c{};
+  c.kind = pfsm::Kind::kPfsm;
+  c.pfsm.state_count = 4;
+  pfsm::State& s0 = c.pfsm.states[0] = state(B::kGoToPheromone, rm41::Pheromone::kThin);
+  s0.fov = F::kNarrow;
+  s0.transition_count = 2;
+  s0.transitions[0] = to(1, C::kPheromoneDetected, 30, F::kOmni);
+  s0.transitions[1] = to(2, C::kColourDetected, 20, F::kNarrow, rm41::Colour::kBlue);
+  pfsm::State& s1 = c.pfsm.states[1] = state(B::kAvoidPheromone, rm41::Pheromone::kNone);
+  s1.fov = F::kNarrow;
+  s1.transition_count = 2;
+  s1.transitions[0] = to(0, C::kFixedProbability, 10);
+  s1.transitions[1] = to(3, C::kPheromoneDetected, 40, F::kNarrow);
+  pfsm::State& s2 = c.pfsm.states[2] = state(B::kGoToColour, rm41::Pheromone::kThick);
+  s2.fov = F::kNarrow;
+  s2.colour = rm41::Colour::kBlue;
+  s2.transition_count = 1;
+  s2.transitions[0] = to(0, C::kFixedProbability, 5);
+  pfsm::State& s3 = c.pfsm.states[3] = state(B::kAvoidColour, rm41::Pheromone::kThin);
+  s3.fov = F::kOmni;
+  s3.colour = rm41::Colour::kRed;
+  s3.transition_count = 2;
+  s3.transitions[0] = to(0, C::kColourDetected, 50, F::kOmni, rm41::Colour::kRed);
+  s3.transitions[1] = to(1, C::kFixedProbability, 10);
+  return encode_or_throw(c);
+}
+
 }  // namespace phormica::sim::samples

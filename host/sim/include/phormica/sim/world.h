@@ -56,6 +56,10 @@ struct Needs {
   // also in `colours`, the camera stops at the first visible blob and the counts read 0 or 1.
   uint8_t detect_omni = 0;
   uint8_t detect_narrow = 0;
+  // One window's sums and counts (a go-to or avoid behaviour reads the window of its fov): for
+  // these colours, unless also in `colours`, the other window reads 0 (or 0 / 1 when detected).
+  uint8_t sums_omni = 0;
+  uint8_t sums_narrow = 0;
 };
 
 // Mission compiled for simulation: geometry precomputed, immutable, shareable between threads.
