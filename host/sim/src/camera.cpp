@@ -18,7 +18,7 @@
 #include <atomic>
 #include <cmath>
 #if defined(__x86_64__) && defined(__SSE2__)
-#include <immintrin.h>
+#include "simd_lanes.h"
 #endif
 
 #include "world_state.h"
@@ -304,8 +304,8 @@ void summarise_cells_sparse(const World::State& s, int i, const Occluders& occ, 
 constexpr int kMaxWindowCols = 64;
 constexpr int kLanes = 8;
 
-typedef float F8 __attribute__((vector_size(32)));
-typedef int32_t I8 __attribute__((vector_size(32)));
+using simd::F8;
+using simd::I8;
 
 struct Lanes8 {
   F8 ox{}, oy{}, nx{}, ny{};
@@ -320,41 +320,21 @@ inline uint64_t window_bits(const uint64_t* words, int words_per_row, int c0, in
   return n < 64 ? v & ((uint64_t{1} << n) - 1) : v;
 }
 
-// Baseline kernel: every 8-lane operation on two SSE registers.
-inline void sqrt8_sse(F8& out, const F8& in) {
-  __m128 h[2];
-  __builtin_memcpy(h, &in, sizeof h);
-  h[0] = _mm_sqrt_ps(h[0]), h[1] = _mm_sqrt_ps(h[1]);
-  __builtin_memcpy(&out, h, sizeof h);
-}
-inline bool any8_sse(const I8& m) {
-  __m128i h[2];
-  __builtin_memcpy(h, &m, sizeof h);
-  return _mm_movemask_epi8(_mm_or_si128(h[0], h[1])) != 0;
-}
+// The kernel once per build: CAMERA_SIMD names the simd_lanes.h namespace it runs on.
 #define CAMERA_ROWS_NAME rows_baseline
-#define CAMERA_SQRT8(out, in) sqrt8_sse(out, in)
-#define CAMERA_ANY8(m) any8_sse(m)
+#define CAMERA_SIMD simd::baseline
 #include "camera_rows.inc"
 #undef CAMERA_ROWS_NAME
-#undef CAMERA_SQRT8
-#undef CAMERA_ANY8
+#undef CAMERA_SIMD
 
 #pragma GCC push_options
 #pragma GCC target("avx2")  // not "fma": no fused operations, the same roundings as baseline
-inline void sqrt8_avx(F8& out, const F8& in) {
-  out = _mm256_sqrt_ps(in);
-}
-inline bool any8_avx(const I8& m) {
-  return _mm256_movemask_ps(reinterpret_cast<__m256>(m)) != 0;
-}
 #define CAMERA_ROWS_NAME rows_avx2
-#define CAMERA_SQRT8(out, in) sqrt8_avx(out, in)
-#define CAMERA_ANY8(m) any8_avx(m)
+#define CAMERA_SIMD simd::avx2
 #include "camera_rows.inc"
 #undef CAMERA_ROWS_NAME
-#undef CAMERA_SQRT8
-#undef CAMERA_ANY8
+#undef CAMERA_SIMD
+
 // The three variants (both windows, omni only, narrow only) of each build.
 using RowsFn = void (*)(const float*, float, uint64_t, const Occluders&, float, float, Lanes8&);
 struct RowsKernels {

@@ -4,8 +4,8 @@
 // operations lane by lane (no contraction, no reassociation), so every lane and every sum is
 // bit-identical whatever kernel the machine runs.
 //
-// Before including: CAMERA_ROWS_NAME (the function's name), CAMERA_SQRT8(out, in) (lane-wise IEEE
-// square root of an F8), CAMERA_ANY8(m) (whether a lane of an I8 mask is set).
+// Before including: CAMERA_ROWS_NAME (the function's name) and CAMERA_SIMD (the simd_lanes.h
+// namespace of the build: its sqrt and any).
 
 // The cells of the row (bits: window columns, 8-groups at dxs) that count: in 4.5..30 cm, not
 // hidden by an occluder in `near`; their contributions are added to `acc` lane by lane
@@ -35,17 +35,17 @@ static inline void CAMERA_ROWS_NAME(const float* dxs, float dy, uint64_t bits,
     I8 ok = ((I8{} + byte) & lane_bit) != 0;
     // Groups whose cells are all surely out of range are skipped on d2 alone: a branch that does
     // not wait for the square root. The exact test on dcm below decides every other cell.
-    if (!CAMERA_ANY8(ok & (d2 >= kInnerSkip2) & (d2 <= kOuterSkip2))) continue;
+    if (!CAMERA_SIMD::any(ok & (d2 >= kInnerSkip2) & (d2 <= kOuterSkip2))) continue;
     const F8 xr = dx * c + dysn;
     const F8 yr = dyc - dx * sn;
     const F8 abs_yr = reinterpret_cast<F8>(reinterpret_cast<I8>(yr) & abs_mask);
     const I8 narrow_lane = (xr > 0.0f) & (abs_yr <= kTanNarrow * xr);
     if (!kOmni) {
       ok &= narrow_lane;
-      if (!CAMERA_ANY8(ok)) continue;
+      if (!CAMERA_SIMD::any(ok)) continue;
     }
     F8 d;
-    CAMERA_SQRT8(d, d2);
+    CAMERA_SIMD::sqrt(d, d2);
     const F8 dcm = d * 100.0f;
     ok &= (dcm >= kMin) & (dcm <= kMax);
     // hidden_by_robots, lane by lane; occluders whose floor shadow misses the group's x range
@@ -69,7 +69,7 @@ static inline void CAMERA_ROWS_NAME(const float* dxs, float dy, uint64_t bits,
       const I8 hit = (first & near_end) | (~first & rest);
       ok &= ~((dot > 0.0f) & hit);
     }
-    if (!CAMERA_ANY8(ok)) continue;
+    if (!CAMERA_SIMD::any(ok)) continue;
     const F8 w = reinterpret_cast<F8>(reinterpret_cast<I8>(1.0f / ((dcm + 1.0f) * d)) & ok);
     if (kOmni) {
       ox += w * dx;

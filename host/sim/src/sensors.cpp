@@ -7,7 +7,7 @@
 #include <atomic>
 #include <cmath>
 #if defined(__x86_64__) && defined(__SSE2__)
-#include <immintrin.h>
+#include "simd_lanes.h"
 #endif
 
 #include "phormica/sim/rng.h"
@@ -148,55 +148,27 @@ using RaysFn = void (*)(const RayScene&, double*);
 // of rays_scalar.
 #if defined(__x86_64__) && defined(__SSE2__)
 static_assert(rm41::kProximityCount == 8, "two groups of 4 rays");
-typedef double D4 __attribute__((vector_size(32)));
-typedef int64_t M4 __attribute__((vector_size(32)));
+using simd::D4;
+using simd::M4;
 
 // |v| lane by lane.
 #define PROXIMITY_ABS4(v) reinterpret_cast<D4>(reinterpret_cast<M4>(v) & kAbsMask4)
 
-inline void sqrt4_sse(D4& out, const D4& in) {
-  __m128d h[2];
-  __builtin_memcpy(h, &in, sizeof h);
-  h[0] = _mm_sqrt_pd(h[0]), h[1] = _mm_sqrt_pd(h[1]);
-  __builtin_memcpy(&out, h, sizeof h);
-}
-inline bool any4_sse(const M4& m) {
-  __m128i h[2];
-  __builtin_memcpy(h, &m, sizeof h);
-  return _mm_movemask_epi8(_mm_or_si128(h[0], h[1])) != 0;
-}
-#define PROXIMITY_RAYS_NAME rays_baseline_kernel
-#define PROXIMITY_SQRT4(out, in) sqrt4_sse(out, in)
-#define PROXIMITY_ANY4(m) any4_sse(m)
+// The kernel once per build: PROXIMITY_SIMD names the simd_lanes.h namespace it runs on.
+#define PROXIMITY_RAYS_NAME rays_baseline
+#define PROXIMITY_SIMD simd::baseline
 #include "proximity_rays.inc"
 #undef PROXIMITY_RAYS_NAME
-#undef PROXIMITY_SQRT4
-#undef PROXIMITY_ANY4
-void rays_baseline(const RayScene& q, double out[rm41::kProximityCount]) {
-  rays_baseline_kernel(q, 0, out);
-  rays_baseline_kernel(q, 4, out);
-}
+#undef PROXIMITY_SIMD
 
 #pragma GCC push_options
 #pragma GCC target("avx2")  // not "fma": no fused operations, the same roundings as baseline
-inline void sqrt4_avx(D4& out, const D4& in) {
-  out = _mm256_sqrt_pd(in);
-}
-inline bool any4_avx(const M4& m) {
-  return _mm256_movemask_pd(reinterpret_cast<__m256d>(m)) != 0;
-}
-#define PROXIMITY_RAYS_NAME rays_avx2_kernel
-#define PROXIMITY_SQRT4(out, in) sqrt4_avx(out, in)
-#define PROXIMITY_ANY4(m) any4_avx(m)
+#define PROXIMITY_RAYS_NAME rays_avx2
+#define PROXIMITY_SIMD simd::avx2
 #include "proximity_rays.inc"
 #undef PROXIMITY_RAYS_NAME
-#undef PROXIMITY_SQRT4
-#undef PROXIMITY_ANY4
+#undef PROXIMITY_SIMD
 #undef PROXIMITY_ABS4
-void rays_avx2(const RayScene& q, double out[rm41::kProximityCount]) {
-  rays_avx2_kernel(q, 0, out);
-  rays_avx2_kernel(q, 4, out);
-}
 #pragma GCC pop_options
 
 RaysFn pick_rays(RayKernel k) {
