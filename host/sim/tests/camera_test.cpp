@@ -184,19 +184,26 @@ TEST(Camera, DenseKernelsGiveTheSameBits) {
                            0.045);
       }
       w.begin_step();
+      // Both windows, and one window's sums (the kernel's one-window variants).
+      const uint8_t magenta = 1u << kMagenta;
+      Needs omni{true, 0}, narrow{true, 0};
+      omni.sums_omni = magenta;
+      narrow.sums_narrow = magenta;
       for (int i = 0; i < w.robots(); ++i) {
-        rm41::Perception best{}, base{};
-        ASSERT_TRUE(set_camera_kernel(CameraKernel::kBest));
-        w.perceive(i, Needs{}, best);
-        if (!set_camera_kernel(CameraKernel::kBaseline)) GTEST_SKIP() << "one kernel only";
-        w.perceive(i, Needs{}, base);
-        const auto &a = best.colours[kMagenta], &b = base.colours[kMagenta];
-        EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "robot " << i << " seed " << seed;
-        compared += a.count_omni > 0;
+        for (const Needs& needs : {Needs{}, omni, narrow}) {
+          rm41::Perception best{}, base{};
+          ASSERT_TRUE(set_camera_kernel(CameraKernel::kBest));
+          w.perceive(i, needs, best);
+          if (!set_camera_kernel(CameraKernel::kBaseline)) GTEST_SKIP() << "one kernel only";
+          w.perceive(i, needs, base);
+          const auto &a = best.colours[kMagenta], &b = base.colours[kMagenta];
+          EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "robot " << i << " seed " << seed;
+          compared += a.count_omni > 0 || a.count_narrow > 0;
+        }
       }
     }
   }
-  EXPECT_GT(compared, 500);  // the scenes do exercise the scan
+  EXPECT_GT(compared, 1000);  // the scenes do exercise the scan
 }
 
 }  // namespace
