@@ -349,8 +349,7 @@ constexpr RowsKernels kRowsBaseline{rows_baseline<true, true>, rows_baseline<tru
 
 const RowsKernels* pick_rows(CameraKernel k) {
   if (k == CameraKernel::kBaseline) return &kRowsBaseline;
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2") ? &kRowsAvx2 : &kRowsBaseline;
+  return simd::avx2_available() ? &kRowsAvx2 : &kRowsBaseline;
 }
 
 // Chosen once at start-up (no initialisation guard on the camera's path).

@@ -174,8 +174,7 @@ using simd::M4;
 RaysFn pick_rays(RayKernel k) {
   if (k == RayKernel::kScalar) return rays_scalar;
   if (k == RayKernel::kBaseline) return rays_baseline;
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2") ? rays_avx2 : rays_baseline;
+  return simd::avx2_available() ? rays_avx2 : rays_baseline;
 }
 #else
 RaysFn pick_rays(RayKernel) {

@@ -16,6 +16,12 @@ typedef int32_t I8 __attribute__((vector_size(32)));
 typedef double D4 __attribute__((vector_size(32)));
 typedef int64_t M4 __attribute__((vector_size(32)));
 
+// Whether the processor runs the AVX2 builds (checked once by each kernel's start-up choice).
+inline bool avx2_available() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2");
+}
+
 namespace baseline {
 inline void sqrt(F8& out, const F8& in) {
   __m128 h[2];
