@@ -39,7 +39,6 @@ constexpr float kOuterSkip2 = 0.0902f;  // (0.3003 m)^2
 
 struct Occluders {
   float ux[kMaxOccluders], uy[kMaxOccluders];
-  float x0[kMaxOccluders], x1[kMaxOccluders];  // floor shadow's x extent (dense kernel only)
   int count = 0;
 };
 
@@ -67,19 +66,14 @@ void shadows_of(const Occluders& o, Shadows& out) {
   }
 }
 
-// The occluders whose shadow reaches the row at dy, with their x extents.
-void row_occluders(const Occluders& o, const Shadows& sh, float dy, Occluders& out) {
-  // Written unconditionally and kept by advancing the count: which occluders reach a row is
-  // data that a branch would mispredict.
-  int n = 0;
+// The occluders whose shadow reaches the row at dy, as a bit set (the dense scan keeps at most
+// 64): tested without a branch, which occluders reach a row being data a branch would mispredict.
+uint64_t row_occluders(const Occluders& o, const Shadows& sh, float dy) {
+  uint64_t set = 0;
   for (int k = 0; k < o.count; ++k) {
-    out.ux[n] = o.ux[k];
-    out.uy[n] = o.uy[k];
-    out.x0[n] = sh.x0[k];
-    out.x1[n] = sh.x1[k];
-    n += dy >= sh.y0[k] && dy <= sh.y1[k];
+    set |= static_cast<uint64_t>(dy >= sh.y0[k] && dy <= sh.y1[k]) << k;
   }
-  out.count = n;
+  return set;
 }
 
 // Whether any occluder's disc meets the 2D segment [t0 v, v] (v = target - camera).
@@ -300,8 +294,11 @@ void summarise_cells_sparse(const World::State& s, int i, const Occluders& occ, 
 // division, no contraction), so both agree on which cells count; the sums are kept per lane
 // (lane = column offset mod 8 in the window) and added in lane order at the end. The AVX2 build
 // of the kernel is taken when the processor has it; it gives the same bits as the baseline one.
+// A robot with more than 64 occluders in reach (none in the shipped missions) takes the sparse
+// variant.
 #if defined(__x86_64__) && defined(__SSE2__)
 constexpr int kMaxWindowCols = 64;
+constexpr int kMaxDenseOccluders = 64;  // one bit set per row
 constexpr int kLanes = 8;
 
 using simd::F8;
@@ -336,7 +333,8 @@ inline uint64_t window_bits(const uint64_t* words, int words_per_row, int c0, in
 #undef CAMERA_SIMD
 
 // The three variants (both windows, omni only, narrow only) of each build.
-using RowsFn = void (*)(const float*, float, uint64_t, const Occluders&, float, float, Lanes8&);
+using RowsFn = void (*)(const float*, float, uint64_t, const Occluders&, const Shadows&, uint64_t,
+                        float, float, Lanes8&);
 struct RowsKernels {
   RowsFn both, omni, narrow;
 };
@@ -401,7 +399,6 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
   for (; k < (n + kLanes - 1) / kLanes * kLanes; ++k) dxs[k] = 1.0f;  // padding, 1 m: out
   Shadows shadows;
   shadows_of(occ, shadows);
-  Occluders near;
   Lanes8 L;
   const RowsKernels& kernels = *g_rows.load(std::memory_order_relaxed);
   const RowsFn rows =
@@ -413,8 +410,7 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
     uint64_t outside = bits & ~window_bits(&m.inside_mask[row], wpr, win.c0, n);
     if (outside != 0 && (bits = drop_walled(s, i, win.c0, r, bits, outside)) == 0) continue;
     const float dy = static_cast<float>(m.cell_y[r] - s.y[i]);
-    row_occluders(occ, shadows, dy, near);
-    rows(dxs, dy, bits, near, c, sn, L);
+    rows(dxs, dy, bits, occ, shadows, row_occluders(occ, shadows, dy), c, sn, L);
     // Presence only: a count is above 0 exactly when one of its lanes is.
     if (!mode.sums() && (!mode.omni || any_lane(L.no)) && (!mode.narrow || any_lane(L.nn))) break;
   }
@@ -422,6 +418,7 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
 }
 #else
 constexpr int kMaxWindowCols = 0;
+constexpr int kMaxDenseOccluders = 0;
 void summarise_cells_dense(const World::State&, int, const Window&, const Occluders&, float, float,
                            const Mode&, Acc&) {}
 #endif
@@ -430,7 +427,7 @@ void summarise_cells(const World::State& s, int i, const Occluders& occ, float c
                      const Mode& mode, Acc& a) {
   const Window win = window(s, i);
   if (win.empty()) return;
-  if (s.cm->convex && win.c1 - win.c0 + 1 <= kMaxWindowCols) {
+  if (s.cm->convex && win.c1 - win.c0 + 1 <= kMaxWindowCols && occ.count <= kMaxDenseOccluders) {
     summarise_cells_dense(s, i, win, occ, c, sn, mode, a);
   } else {
     summarise_cells_sparse(s, i, occ, c, sn, mode, a);

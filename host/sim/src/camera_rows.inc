@@ -8,13 +8,15 @@
 // namespace of the build: its sqrt and any).
 
 // The cells of the row (bits: window columns, 8-groups at dxs) that count: in 4.5..30 cm, not
-// hidden by an occluder in `near`; their contributions are added to `acc` lane by lane
-// (camera.cpp, Lanes8). kOmni, kNarrow: which window's sums and counts are wanted; with the omni
-// window not wanted, cells outside the narrow one are dropped first (before the square root), and
-// groups without one are skipped; they would only have added zeros to the narrow sums.
+// hidden by one of the occluders in the set `near` (bit k: occ's k-th, floor shadow in sh); their
+// contributions are added to `acc` lane by lane (camera.cpp, Lanes8). kOmni, kNarrow: which
+// window's sums and counts are wanted; with the omni window not wanted, cells outside the narrow
+// one are dropped first (before the square root), and groups without one are skipped; they would
+// only have added zeros to the narrow sums.
 template <bool kOmni, bool kNarrow>
-static inline void CAMERA_ROWS_NAME(const float* dxs, float dy, uint64_t bits,
-                                    const Occluders& near, float c, float sn, Lanes8& acc) {
+static inline void CAMERA_ROWS_NAME(const float* dxs, float dy, uint64_t bits, const Occluders& occ,
+                                    const Shadows& sh, uint64_t near, float c, float sn,
+                                    Lanes8& acc) {
   static_assert(kOmni || kNarrow, "one window at least");
   const float t0 = static_cast<float>(kFloorT0);
   const float kMin = static_cast<float>(rm41::kBlobMinDistanceCm);
@@ -52,9 +54,10 @@ static inline void CAMERA_ROWS_NAME(const float* dxs, float dy, uint64_t bits,
     // [p[0], p[7]] (padding lanes hold 1 m, beyond every shadow) cannot hide any of its cells.
     const float lo = p[0], hi = p[7] > p[0] ? p[7] : p[0];
     const F8 t0d2 = t0 * d2, r2d2 = kRadius2 * d2, ax = t0 * dx;
-    for (int k = 0; k < near.count; ++k) {
-      if (near.x1[k] < lo || near.x0[k] > hi) continue;
-      const float ux = near.ux[k], uy = near.uy[k];
+    for (uint64_t set = near; set != 0; set &= set - 1) {
+      const int k = __builtin_ctzll(set);
+      if (sh.x1[k] < lo || sh.x0[k] > hi) continue;
+      const float ux = occ.ux[k], uy = occ.uy[k];
       const F8 dot = ux * dx + uy * dy;
       const F8 ex = ax - ux;
       const float ey = t0dy - uy;
