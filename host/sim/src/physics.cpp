@@ -25,15 +25,24 @@ constexpr int kAllPairsMax =
     24;  // above this, neighbours come from a uniform grid (<= 32: bit sets)
 
 // sin and cos of a small angle (|x| <= 0.5 rad) by their Taylor series to x^10: error below
-// 1e-12, deterministic everywhere, and cheaper than libm.
+// 1e-12, deterministic everywhere, and cheaper than libm. The ten quotients x^2 / k are IEEE
+// divisions (not products with 1 / k, which round differently); they go two at a time, one of
+// each series per lane, since divisions are what this costs. Lane by lane the same operations
+// as the scalar expressions s = x (1 - x2/6 (1 - x2/20 (...))), c = 1 - x2/2 (1 - x2/12 (...)).
 void small_sincos(double x, double& s, double& c) {
   if (std::fabs(x) > 0.5) {
     s = std::sin(x), c = std::cos(x);
     return;
   }
-  double x2 = x * x;
-  s = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42 * (1 - x2 / 72 * (1 - x2 / 110)))));
-  c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30 * (1 - x2 / 56 * (1 - x2 / 90))));
+  typedef double D2 __attribute__((vector_size(16)));
+  const double x2 = x * x;
+  const D2 v = {x2, x2};
+  const D2 q1 = v / D2{6, 2}, q2 = v / D2{20, 12}, q3 = v / D2{42, 30}, q4 = v / D2{72, 56},
+           q5 = v / D2{110, 90};
+  const D2 one = {1, 1};
+  const D2 h = one - q1 * (one - q2 * (one - q3 * (one - q4 * (one - q5))));
+  s = x * h[0];
+  c = h[1];
 }
 
 // Small swarms: every pair's distance once (the same bits either way round), neighbours and
