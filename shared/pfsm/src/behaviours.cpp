@@ -50,8 +50,18 @@ void wheels_from_goal(rm41::Vec2 goal, rm41::Outputs& out) {
   }
 }
 
+// The square root is taken only near the threshold: a sum of squares below 0.0099 has a root
+// below 0.0995 and one above 0.0101 a root above 0.1004 (sqrt is monotonic and correctly rounded),
+// so those decide the test as the root would.
 bool obstacle_in_front(rm41::Vec2 aggregate) {
-  return aggregate.x >= 0.0f && rm41::dmath::length(aggregate.x, aggregate.y) >= kObstacleThreshold;
+  static_assert(kObstacleThreshold == 0.1, "the bounds below are for 0.1");
+  if (!(aggregate.x >= 0.0f)) return false;
+  const double x = static_cast<double>(aggregate.x);
+  const double y = static_cast<double>(aggregate.y);
+  const double squares = x * x + y * y;
+  if (squares < 0.0099) return false;
+  if (squares > 0.0101) return true;
+  return rm41::dmath::length(aggregate.x, aggregate.y) >= kObstacleThreshold;
 }
 
 rm41::Vec2 colour_sum(const rm41::Perception& in, rm41::Colour colour, Fov fov) {

@@ -119,6 +119,30 @@ TEST(Obstacle, SensorAtNinetyDegreesReadingExactlyPointOne) {
   EXPECT_FALSE(obstacle_in_front(p.proximity_aggregate));
 }
 
+TEST(Obstacle, SameAnswerAsTheSquareRootEverywhereNearTheThreshold) {
+  // The test skips the root away from |P| = 0.1; compared here with the root itself on vectors
+  // whose lengths sweep 0.0990 .. 0.1010 float by float along three directions, and on the bounds
+  // of the skip (sums of squares 0.0099 and 0.0101, lengths 0.09950 and 0.10050).
+  int near_flips = 0;
+  for (float dir : {0.0f, 0.7f, 1.5707f}) {
+    const double c = std::cos(dir), sn = std::sin(dir);
+    bool last = false;
+    for (float r = 0.0990f; r <= 0.1010f; r = std::nextafter(r, 1.0f)) {
+      const Vec2 v{static_cast<float>(r * c), static_cast<float>(r * sn)};
+      const double x = v.x, y = v.y;
+      const bool want = v.x >= 0.0f && std::sqrt(x * x + y * y) >= 0.1;
+      ASSERT_EQ(obstacle_in_front(v), want) << v.x << " " << v.y;
+      near_flips += want != last;
+      last = want;
+    }
+  }
+  EXPECT_EQ(near_flips, 3);  // one change from clear to obstacle per direction
+  for (double len : {0.0995, std::sqrt(0.0099), std::sqrt(0.0101), 0.1005}) {
+    const Vec2 v{static_cast<float>(len), 0.0f};
+    EXPECT_EQ(obstacle_in_front(v), static_cast<double>(v.x) >= 0.1) << len;
+  }
+}
+
 TEST(Obstacle, AnglesUpToPlusMinusHalfPiAreInFront) {
   EXPECT_TRUE(obstacle_in_front(Vec2{0.0f, 0.5f}));     // exactly pi/2
   EXPECT_TRUE(obstacle_in_front(Vec2{0.0f, -0.5f}));    // exactly -pi/2

@@ -117,10 +117,17 @@ void aggregate_proximity(const float proximity[kProximityCount], Perception& out
     x += v * kProximityDirection[i][0];
     y += v * kProximityDirection[i][1];
   }
-  const double length = dmath::length(x, y);
-  if (length > 1.0) {
-    x = static_cast<float>(static_cast<double>(x) / length);
-    y = static_cast<float>(static_cast<double>(y) / length);
+  // A sum of squares of at most 1 has a square root of at most 1 (sqrt is monotonic and
+  // sqrt(1) = 1), so the root, whose latency is most of this function's cost, is taken only
+  // when the vector may need scaling; the test on it then decides as before.
+  const double xd = static_cast<double>(x);
+  const double yd = static_cast<double>(y);
+  if (xd * xd + yd * yd > 1.0) {
+    const double length = dmath::length(x, y);
+    if (length > 1.0) {
+      x = static_cast<float>(xd / length);
+      y = static_cast<float>(yd / length);
+    }
   }
   out.proximity_aggregate.x = x;
   out.proximity_aggregate.y = y;

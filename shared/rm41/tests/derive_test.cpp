@@ -62,6 +62,32 @@ TEST(ProximityAggregate, ShorterThanOneIsKept) {
   EXPECT_EQ(p.proximity_aggregate.y, 0.0f);
 }
 
+TEST(ProximityAggregate, ClippedExactlyWhenTheLengthIsAboveOne) {
+  // The root is taken only for sums of squares above 1; swept across |sum| = 1 with two sensors
+  // (0 and 1, 45 degrees apart), the result is the one of the unconditional root and division.
+  int clipped = 0;
+  for (float a = 0.5f; a <= 0.6f; a += 1.0f / 4096) {
+    for (float b = 0.5f; b <= 0.6f; b += 1.0f / 4096) {
+      float readings[kProximityCount] = {a, b, 0, 0, 0, 0, 0, 0};
+      Perception p = fresh();
+      aggregate_proximity(readings, p);
+      float x = a * static_cast<float>(::cos(kProximityAngleRad[0])) +
+                b * static_cast<float>(::cos(kProximityAngleRad[1]));
+      float y = a * static_cast<float>(::sin(kProximityAngleRad[0])) +
+                b * static_cast<float>(::sin(kProximityAngleRad[1]));
+      const double len = std::sqrt(static_cast<double>(x) * x + static_cast<double>(y) * y);
+      if (len > 1.0) {
+        x = static_cast<float>(x / len), y = static_cast<float>(y / len);
+        ++clipped;
+      }
+      ASSERT_EQ(p.proximity_aggregate.x, x) << a << " " << b;
+      ASSERT_EQ(p.proximity_aggregate.y, y) << a << " " << b;
+    }
+  }
+  EXPECT_GT(clipped, 1000);
+  EXPECT_LT(clipped, 410 * 410 - 1000);
+}
+
 TEST(ProximityAggregate, ReadingsAreClampedAndNanReadsAsNothing) {
   float readings[kProximityCount] = {NAN, -0.5f, 2.0f, 0.25f, 0, 0, 0, 0};
   Perception p = fresh();
