@@ -309,6 +309,15 @@ struct Lanes8 {
   I8 no{}, nn{};
 };
 
+// The window rows that hold cells to scan: their window bits, offset dy from the camera and the
+// occluders whose floor shadow reaches them (row_occluders).
+constexpr int kMaxWindowRows = 64;
+struct DenseRows {
+  uint64_t bits[kMaxWindowRows], near[kMaxWindowRows];
+  float dy[kMaxWindowRows];
+  int count;
+};
+
 // Bits [c0, c0 + n) of a row's mask words (n <= 64).
 inline uint64_t window_bits(const uint64_t* words, int words_per_row, int c0, int n) {
   const int wi = c0 / 64, sh = c0 % 64;
@@ -333,8 +342,8 @@ inline uint64_t window_bits(const uint64_t* words, int words_per_row, int c0, in
 #undef CAMERA_SIMD
 
 // The three variants (both windows, omni only, narrow only) of each build.
-using RowsFn = void (*)(const float*, float, uint64_t, const Occluders&, const Shadows&, uint64_t,
-                        float, float, Lanes8&);
+using RowsFn = void (*)(const float*, const DenseRows&, const Occluders&, const Shadows&,
+                        const Mode&, float, float, Lanes8&);
 struct RowsKernels {
   RowsFn both, omni, narrow;
 };
@@ -352,14 +361,6 @@ const RowsKernels* pick_rows(CameraKernel k) {
 
 // Chosen once at start-up (no initialisation guard on the camera's path).
 std::atomic<const RowsKernels*> g_rows{pick_rows(CameraKernel::kBest)};
-
-bool any_lane(const I8& counts) {
-  int32_t n[kLanes];
-  __builtin_memcpy(n, &counts, sizeof n);
-  int32_t any = 0;
-  for (int32_t v : n) any |= v;
-  return any != 0;
-}
 
 void add_lanes(const Lanes8& L, Acc& a) {
   float ox[kLanes], oy[kLanes], nx[kLanes], ny[kLanes];
@@ -399,10 +400,9 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
   for (; k < (n + kLanes - 1) / kLanes * kLanes; ++k) dxs[k] = 1.0f;  // padding, 1 m: out
   Shadows shadows;
   shadows_of(occ, shadows);
-  Lanes8 L;
-  const RowsKernels& kernels = *g_rows.load(std::memory_order_relaxed);
-  const RowsFn rows =
-      !mode.narrow_only() ? (mode.needs_narrow() ? kernels.both : kernels.omni) : kernels.narrow;
+  // The rows holding cells to scan, then one kernel call for all of them.
+  DenseRows rows;
+  rows.count = 0;
   for (int r = win.r0; r <= win.r1; ++r) {
     const size_t row = static_cast<size_t>(r) * wpr;
     uint64_t bits = window_bits(&s.phe.mask[row], wpr, win.c0, n);
@@ -410,14 +410,21 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
     uint64_t outside = bits & ~window_bits(&m.inside_mask[row], wpr, win.c0, n);
     if (outside != 0 && (bits = drop_walled(s, i, win.c0, r, bits, outside)) == 0) continue;
     const float dy = static_cast<float>(m.cell_y[r] - s.y[i]);
-    rows(dxs, dy, bits, occ, shadows, row_occluders(occ, shadows, dy), c, sn, L);
-    // Presence only: a count is above 0 exactly when one of its lanes is.
-    if (!mode.sums() && (!mode.omni || any_lane(L.no)) && (!mode.narrow || any_lane(L.nn))) break;
+    rows.bits[rows.count] = bits;
+    rows.dy[rows.count] = dy;
+    rows.near[rows.count++] = row_occluders(occ, shadows, dy);
+  }
+  Lanes8 L;
+  if (rows.count > 0) {
+    const RowsKernels& kernels = *g_rows.load(std::memory_order_relaxed);
+    const RowsFn scan =
+        !mode.narrow_only() ? (mode.needs_narrow() ? kernels.both : kernels.omni) : kernels.narrow;
+    scan(dxs, rows, occ, shadows, mode, c, sn, L);
   }
   add_lanes(L, a);
 }
 #else
-constexpr int kMaxWindowCols = 0;
+constexpr int kMaxWindowCols = 0, kMaxWindowRows = 0;
 constexpr int kMaxDenseOccluders = 0;
 void summarise_cells_dense(const World::State&, int, const Window&, const Occluders&, float, float,
                            const Mode&, Acc&) {}
@@ -427,7 +434,8 @@ void summarise_cells(const World::State& s, int i, const Occluders& occ, float c
                      const Mode& mode, Acc& a) {
   const Window win = window(s, i);
   if (win.empty()) return;
-  if (s.cm->convex && win.c1 - win.c0 + 1 <= kMaxWindowCols && occ.count <= kMaxDenseOccluders) {
+  if (s.cm->convex && win.c1 - win.c0 + 1 <= kMaxWindowCols &&
+      win.r1 - win.r0 + 1 <= kMaxWindowRows && occ.count <= kMaxDenseOccluders) {
     summarise_cells_dense(s, i, win, occ, c, sn, mode, a);
   } else {
     summarise_cells_sparse(s, i, occ, c, sn, mode, a);
