@@ -71,7 +71,7 @@ void shadows_of(const Occluders& o, Shadows& out) {
 uint64_t row_occluders(const Occluders& o, const Shadows& sh, float dy) {
   uint64_t set = 0;
   for (int k = 0; k < o.count; ++k) {
-    set |= static_cast<uint64_t>(dy >= sh.y0[k] && dy <= sh.y1[k]) << k;
+    set |= static_cast<uint64_t>((dy >= sh.y0[k]) & (dy <= sh.y1[k])) << k;
   }
   return set;
 }
