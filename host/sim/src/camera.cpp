@@ -59,21 +59,17 @@ void extent(float u, float& lo, float& hi) {
   hi = std::max(c, d) + margin;
 }
 
+// The shadows of o's occluders; up to the next multiple of 4, empty y extents that reach no row.
 void shadows_of(const Occluders& o, Shadows& out) {
-  for (int k = 0; k < o.count; ++k) {
+  int k = 0;
+  for (; k < o.count; ++k) {
     extent(o.ux[k], out.x0[k], out.x1[k]);
     extent(o.uy[k], out.y0[k], out.y1[k]);
   }
-}
-
-// The occluders whose shadow reaches the row at dy, as a bit set (the dense scan keeps at most
-// 64): tested without a branch, which occluders reach a row being data a branch would mispredict.
-uint64_t row_occluders(const Occluders& o, const Shadows& sh, float dy) {
-  uint64_t set = 0;
-  for (int k = 0; k < o.count; ++k) {
-    set |= static_cast<uint64_t>((dy >= sh.y0[k]) & (dy <= sh.y1[k])) << k;
+  for (; k % 4 != 0 && k < kMaxOccluders; ++k) {
+    out.x0[k] = out.y0[k] = 1e30f;
+    out.x1[k] = out.y1[k] = -1e30f;
   }
-  return set;
 }
 
 // Whether any occluder's disc meets the 2D segment [t0 v, v] (v = target - camera).
@@ -373,6 +369,20 @@ void add_lanes(const Lanes8& L, Acc& a) {
     a.n_omni = static_cast<uint16_t>(a.n_omni + no[l]);
     a.n_narrow = static_cast<uint16_t>(a.n_narrow + nn[l]);
   }
+}
+
+// The occluders whose shadow reaches the row at dy, as a bit set (the dense scan keeps at most
+// 64): 4 shadows per compare, without a branch (which occluders reach a row is data a branch
+// would mispredict); each lane is the scalar dy >= y0 && dy <= y1.
+uint64_t row_occluders(const Occluders& o, const Shadows& sh, float dy) {
+  const __m128 v = _mm_set1_ps(dy);
+  uint64_t set = 0;
+  for (int k = 0; k < o.count; k += 4) {
+    const __m128 in = _mm_and_ps(_mm_cmpge_ps(v, _mm_loadu_ps(&sh.y0[k])),
+                                 _mm_cmple_ps(v, _mm_loadu_ps(&sh.y1[k])));
+    set |= static_cast<uint64_t>(_mm_movemask_ps(in)) << k;
+  }
+  return set;
 }
 
 // Cells of the window behind a wall (outside the outer ring) get the exact wall test one by one.
