@@ -101,17 +101,6 @@ void build_cells(CompiledMission& c) {
 
 }  // namespace
 
-void CompiledMission::walls_near(double x, double y, const uint16_t*& begin,
-                                 const uint16_t*& end) const {
-  int col = floor_int((x - wall_grid_x0) / kWallCellM);
-  int row = floor_int((y - wall_grid_y0) / kWallCellM);
-  col = std::clamp(col, 0, wall_grid_cols - 1);
-  row = std::clamp(row, 0, wall_grid_rows - 1);
-  size_t k = static_cast<size_t>(row) * wall_grid_cols + col;
-  begin = wall_cell_walls.data() + wall_cell_start[k];
-  end = wall_cell_walls.data() + wall_cell_start[k + 1];
-}
-
 bool CompiledMission::inside_outer(double x, double y) const {
   for (const WallBox& w : walls) {
     if (w.outer && (x - w.cx) * w.nx + (y - w.cy) * w.ny <= w.hx) return false;

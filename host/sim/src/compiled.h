@@ -62,8 +62,22 @@ struct CompiledMission {
 
   double min_x = 0, min_y = 0, max_x = 0, max_y = 0;  // walls' bounding box
 
-  // Walls near point (x, y): [begin, end) into wall_cell_walls.
-  void walls_near(double x, double y, const uint16_t*& begin, const uint16_t*& end) const;
+  // Walls near point (x, y): [begin, end) into wall_cell_walls. The cell is found with a product
+  // by 1 / kWallCellM rather than a division; a point within rounding of a cell's edge may land
+  // in the cell next door, whose list holds the same walls within kWallReachM - 1e-12 of it, in
+  // the same (index) order. Callers use only walls much nearer than that (contacts within the
+  // body radius, rays within kProximityRingM + kProximityRangeM), so either cell gives the same
+  // results.
+  void walls_near(double x, double y, const uint16_t*& begin, const uint16_t*& end) const {
+    constexpr double kPerM = 1 / kWallCellM;
+    int col = floor_int((x - wall_grid_x0) * kPerM);
+    int row = floor_int((y - wall_grid_y0) * kPerM);
+    col = col < 0 ? 0 : (col > wall_grid_cols - 1 ? wall_grid_cols - 1 : col);
+    row = row < 0 ? 0 : (row > wall_grid_rows - 1 ? wall_grid_rows - 1 : row);
+    const size_t k = static_cast<size_t>(row) * wall_grid_cols + col;
+    begin = wall_cell_walls.data() + wall_cell_start[k];
+    end = wall_cell_walls.data() + wall_cell_start[k + 1];
+  }
   // Whether (x, y) is on the inner side of every outer wall's inner face.
   bool inside_outer(double x, double y) const;
 };
