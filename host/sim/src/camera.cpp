@@ -338,8 +338,8 @@ inline uint64_t window_bits(const uint64_t* words, int words_per_row, int c0, in
 #undef CAMERA_SIMD
 
 // The three variants (both windows, omni only, narrow only) of each build.
-using RowsFn = void (*)(const float*, const DenseRows&, const Occluders&, const Shadows&,
-                        const Mode&, float, float, Lanes8&);
+using RowsFn = void (*)(const float*, const DenseRows&, const Occluders&, const Shadows&, float,
+                        float, Lanes8&);
 struct RowsKernels {
   RowsFn both, omni, narrow;
 };
@@ -357,6 +357,14 @@ const RowsKernels* pick_rows(CameraKernel k) {
 
 // Chosen once at start-up (no initialisation guard on the camera's path).
 std::atomic<const RowsKernels*> g_rows{pick_rows(CameraKernel::kBest)};
+
+bool any_lane(const I8& counts) {
+  int32_t n[kLanes];
+  __builtin_memcpy(n, &counts, sizeof n);
+  int32_t any = 0;
+  for (int32_t v : n) any |= v;
+  return any != 0;
+}
 
 void add_lanes(const Lanes8& L, Acc& a) {
   float ox[kLanes], oy[kLanes], nx[kLanes], ny[kLanes];
@@ -410,9 +418,15 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
   for (; k < (n + kLanes - 1) / kLanes * kLanes; ++k) dxs[k] = 1.0f;  // padding, 1 m: out
   Shadows shadows;
   shadows_of(occ, shadows);
-  // The rows holding cells to scan, then one kernel call for all of them.
+  // The rows holding cells to scan, then one kernel call for all of them; when only presence is
+  // asked, one call per row, stopping at the first row that answers.
+  const RowsKernels& kernels = *g_rows.load(std::memory_order_relaxed);
+  const RowsFn scan =
+      !mode.narrow_only() ? (mode.needs_narrow() ? kernels.both : kernels.omni) : kernels.narrow;
+  const bool presence = !mode.sums();
   DenseRows rows;
   rows.count = 0;
+  Lanes8 L;
   for (int r = win.r0; r <= win.r1; ++r) {
     const size_t row = static_cast<size_t>(r) * wpr;
     uint64_t bits = window_bits(&s.phe.mask[row], wpr, win.c0, n);
@@ -423,14 +437,14 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
     rows.bits[rows.count] = bits;
     rows.dy[rows.count] = dy;
     rows.near[rows.count++] = row_occluders(occ, shadows, dy);
+    if (presence) {
+      scan(dxs, rows, occ, shadows, c, sn, L);
+      rows.count = 0;
+      // A count is above 0 exactly when one of its lanes is.
+      if ((!mode.omni || any_lane(L.no)) && (!mode.narrow || any_lane(L.nn))) break;
+    }
   }
-  Lanes8 L;
-  if (rows.count > 0) {
-    const RowsKernels& kernels = *g_rows.load(std::memory_order_relaxed);
-    const RowsFn scan =
-        !mode.narrow_only() ? (mode.needs_narrow() ? kernels.both : kernels.omni) : kernels.narrow;
-    scan(dxs, rows, occ, shadows, mode, c, sn, L);
-  }
+  if (rows.count > 0) scan(dxs, rows, occ, shadows, c, sn, L);
   add_lanes(L, a);
 }
 #else

@@ -12,12 +12,10 @@
 // (bit k: occ's k-th, floor shadow in sh); their contributions are added to `acc` lane by lane
 // (camera.cpp, Lanes8). kOmni, kNarrow: which window's sums and counts are wanted; with the omni
 // window not wanted, cells outside the narrow one are dropped first (before the square root), and
-// groups without one are skipped; they would only have added zeros to the narrow sums. When the
-// mode asks for presence only, the scan stops after the first row that answers it.
+// groups without one are skipped; they would only have added zeros to the narrow sums.
 template <bool kOmni, bool kNarrow>
 static inline void CAMERA_ROWS_NAME(const float* dxs, const DenseRows& rows, const Occluders& occ,
-                                    const Shadows& sh, const Mode& mode, float c, float sn,
-                                    Lanes8& acc) {
+                                    const Shadows& sh, float c, float sn, Lanes8& acc) {
   static_assert(kOmni || kNarrow, "one window at least");
   const float t0 = static_cast<float>(kFloorT0);
   const float kMin = static_cast<float>(rm41::kBlobMinDistanceCm);
@@ -91,11 +89,6 @@ static inline void CAMERA_ROWS_NAME(const float* dxs, const DenseRows& rows, con
         ny += wn * yr;
         nn -= nar;
       }
-    }
-    // Presence only: a count is above 0 exactly when one of its lanes is.
-    if (!mode.sums() && (!mode.omni || CAMERA_SIMD::any(no != 0)) &&
-        (!mode.narrow || CAMERA_SIMD::any(nn != 0))) {
-      break;
     }
   }
   acc.ox = ox, acc.oy = oy, acc.nx = nx, acc.ny = ny, acc.no = no, acc.nn = nn;

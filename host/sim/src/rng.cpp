@@ -1,7 +1,6 @@
 // Ziggurat for N(0, 1): 128 layers of equal area v under f(x) = exp(-x^2 / 2), the bottom one
 // being the rectangle [0, r] x [0, f(r)] plus the tail beyond r. Constants r and v for 128
 // layers from Marsaglia and Tsang, "The Ziggurat Method for Generating Random Variables" (2000).
-#include <bit>
 #include <cmath>
 
 #include "phormica/sim/rng.h"
@@ -41,13 +40,6 @@ const Tables& tables() {
   return t;
 }
 
-// -x when negative, else x: the sign bit flipped by the random bit rather than by a branch that
-// would be mispredicted half of the time (the same bits as negative ? -x : x, zero included).
-double with_sign(double x, bool negative) {
-  return std::bit_cast<double>(std::bit_cast<uint64_t>(x) ^
-                               (static_cast<uint64_t>(negative) << 63));
-}
-
 }  // namespace
 
 double Rng::normal() {
@@ -58,7 +50,7 @@ double Rng::normal() {
     bool negative = (bits >> 7) & 1;
     double u = static_cast<double>(static_cast<int64_t>(bits >> 11)) * 0x1.0p-53;  // as uniform()
     double x = u * t.edge[layer];
-    if (x < t.edge[layer + 1]) return with_sign(x, negative);
+    if (x < t.edge[layer + 1]) return negative ? -x : x;
     if (layer == 0) {
       // Tail beyond r (Marsaglia 1964): x = r + e1 / r with e2 >= (e1 / r)^2 / 2 ... accepted.
       double a, b;
@@ -66,10 +58,10 @@ double Rng::normal() {
         a = -std::log(1.0 - uniform()) / kR;
         b = -std::log(1.0 - uniform());
       } while (b + b < a * a);
-      return with_sign(kR + a, negative);
+      return negative ? -(kR + a) : (kR + a);
     }
     double y = t.height[layer] + uniform() * (t.height[layer + 1] - t.height[layer]);
-    if (y < f(x)) return with_sign(x, negative);
+    if (y < f(x)) return negative ? -x : x;
   }
 }
 
