@@ -14,6 +14,9 @@
 #include <cmath>
 
 #include "phormica/sim/rng.h"
+#if defined(__x86_64__) && defined(__SSE2__)
+#include "simd_lanes.h"
+#endif
 #include "world_state.h"
 
 namespace phormica::sim {
@@ -23,27 +26,6 @@ constexpr int kContactSweeps = 10;
 constexpr double kContactTolerance = 1e-6;  // m
 constexpr int kAllPairsMax =
     24;  // above this, neighbours come from a uniform grid (<= 32: bit sets)
-
-// sin and cos of a small angle (|x| <= 0.5 rad) by their Taylor series to x^10: error below
-// 1e-12, deterministic everywhere, and cheaper than libm. The ten quotients x^2 / k are IEEE
-// divisions (not products with 1 / k, which round differently); they go two at a time, one of
-// each series per lane, since divisions are what this costs. Lane by lane the same operations
-// as the scalar expressions s = x (1 - x2/6 (1 - x2/20 (...))), c = 1 - x2/2 (1 - x2/12 (...)).
-void small_sincos(double x, double& s, double& c) {
-  if (std::fabs(x) > 0.5) {
-    s = std::sin(x), c = std::cos(x);
-    return;
-  }
-  typedef double D2 __attribute__((vector_size(16)));
-  const double x2 = x * x;
-  const D2 v = {x2, x2};
-  const D2 q1 = v / D2{6, 2}, q2 = v / D2{20, 12}, q3 = v / D2{42, 30}, q4 = v / D2{72, 56},
-           q5 = v / D2{110, 90};
-  const D2 one = {1, 1};
-  const D2 h = one - q1 * (one - q2 * (one - q3 * (one - q4 * (one - q5))));
-  s = x * h[0];
-  c = h[1];
-}
 
 // Small swarms: every pair's distance once (the same bits either way round), neighbours and
 // contact candidates as bit sets, then the lists in ascending order.
@@ -183,31 +165,85 @@ void build_neighbours(World::State& s) {
   }
 }
 
+namespace {
+
+// Four robots' kinematics side by side, lane by lane the scalar expressions (IEEE operations in
+// the same order, no contraction), so each robot's pose keeps its bits; what four lanes buy is
+// four independent chains of divisions and a square root in flight at once.
+typedef double D4 __attribute__((vector_size(32)));
+typedef int64_t M4 __attribute__((vector_size(32)));
+constexpr int kMoveLanes = 4;
+
+// a where the mask is set, else b.
+inline void select(const M4& mask, const D4& a, const D4& b, D4& out) {
+  out = reinterpret_cast<D4>((reinterpret_cast<M4>(a) & mask) | (reinterpret_cast<M4>(b) & ~mask));
+}
+inline void lane_sqrt(const D4& v, D4& out) {
+#if defined(__x86_64__) && defined(__SSE2__)
+  simd::baseline::sqrt(out, v);
+#else
+  for (int l = 0; l < kMoveLanes; ++l) out[l] = std::sqrt(v[l]);
+#endif
+}
+
+// sin and cos of small angles (|x| <= 0.5 rad) by their Taylor series to x^10: error below 1e-12,
+// deterministic everywhere and cheaper than libm; s = x (1 - x2/6 (1 - x2/20 (...))),
+// c = 1 - x2/2 (1 - x2/12 (...)), the quotients x^2 / k being IEEE divisions (not products with
+// 1 / k, which round differently). Lanes beyond 0.5 rad (none at the e-puck's speeds) take libm.
+void small_sincos(const D4& x, D4& s, D4& c) {
+  const D4 x2 = x * x, one = D4{} + 1;
+  s = x * (one - x2 / 6 * (one - x2 / 20 * (one - x2 / 42 * (one - x2 / 72 * (one - x2 / 110)))));
+  c = one - x2 / 2 * (one - x2 / 12 * (one - x2 / 30 * (one - x2 / 56 * (one - x2 / 90))));
+  for (int l = 0; l < kMoveLanes; ++l) {
+    if (std::fabs(x[l]) > 0.5) s[l] = std::sin(x[l]), c[l] = std::cos(x[l]);
+  }
+}
+
+}  // namespace
+
 void move_robots(World::State& s, const rm41::Outputs* outputs) {
   const double sigma = s.noise ? s.cm->mission.noise.wheel_sigma : 0.0;
   const uint32_t step = static_cast<uint32_t>(s.t + 1);
-  for (int i = 0; i < s.n; ++i) {
-    double vl = std::clamp(static_cast<double>(outputs[i].left_mps), -kMaxWheelMps, kMaxWheelMps);
-    double vr = std::clamp(static_cast<double>(outputs[i].right_mps), -kMaxWheelMps, kMaxWheelMps);
-    if (!(vl == vl)) vl = 0;  // NaN from a broken controller: wheels stop
-    if (!(vr == vr)) vr = 0;
-    if (sigma > 0) {
-      Rng rng(keyed_seed(s.key_wheels, static_cast<uint32_t>(i), step));
-      double nl = rng.normal(), nr = rng.normal();
-      vl += vl * sigma * nl;
-      vr += vr * sigma * nr;
+  for (int i0 = 0; i0 < s.n; i0 += kMoveLanes) {
+    const int lanes = std::min(kMoveLanes, s.n - i0);
+    // The wheel speeds, noisy, robot by robot; padding lanes stand still at the origin.
+    D4 vl = {}, vr = {}, c = D4{} + 1, sn = {}, x = {}, y = {};
+    for (int l = 0; l < lanes; ++l) {
+      const int i = i0 + l;
+      double wl = std::clamp(static_cast<double>(outputs[i].left_mps), -kMaxWheelMps, kMaxWheelMps);
+      double wr =
+          std::clamp(static_cast<double>(outputs[i].right_mps), -kMaxWheelMps, kMaxWheelMps);
+      if (!(wl == wl)) wl = 0;  // NaN from a broken controller: wheels stop
+      if (!(wr == wr)) wr = 0;
+      if (sigma > 0) {
+        Rng rng(keyed_seed(s.key_wheels, static_cast<uint32_t>(i), step));
+        double nl = rng.normal(), nr = rng.normal();
+        wl += wl * sigma * nl;
+        wr += wr * sigma * nr;
+      }
+      vl[l] = wl, vr[l] = wr;
+      c[l] = s.hc[i], sn[l] = s.hs[i], x[l] = s.x[i], y[l] = s.y[i];
     }
-    double v = (vl + vr) / 2, half = (vr - vl) / kWheelBaseM * kStepS / 2;
-    double sh, ch;
+    // Exactly along a circular arc: chord of length arc at half the turn.
+    const D4 v = (vl + vr) / 2, half = (vr - vl) / kWheelBaseM * kStepS / 2;
+    D4 sh, ch;
     small_sincos(half, sh, ch);
-    double arc = v * kStepS * (std::fabs(half) > 1e-12 ? sh / half : 1.0);  // chord length
-    double c = s.hc[i], sn = s.hs[i];
-    s.x[i] += arc * (c * ch - sn * sh);
-    s.y[i] += arc * (sn * ch + c * sh);
-    double c2 = ch * ch - sh * sh, s2 = 2 * sh * ch;
-    double nc = c * c2 - sn * s2, ns = sn * c2 + c * s2;
-    double norm = 1 / std::sqrt(nc * nc + ns * ns);
-    s.hc[i] = nc * norm, s.hs[i] = ns * norm;
+    const D4 abs_half = reinterpret_cast<D4>(reinterpret_cast<M4>(half) & (M4{} + INT64_MAX));
+    D4 chord_factor;  // sh / half, or 1 for a straight move
+    select(abs_half > 1e-12, sh / half, D4{} + 1, chord_factor);
+    const D4 arc = v * kStepS * chord_factor;
+    x += arc * (c * ch - sn * sh);
+    y += arc * (sn * ch + c * sh);
+    const D4 c2 = ch * ch - sh * sh, s2 = 2 * sh * ch;
+    const D4 nc = c * c2 - sn * s2, ns = sn * c2 + c * s2;
+    D4 length;
+    lane_sqrt(nc * nc + ns * ns, length);
+    const D4 norm = 1 / length;
+    const D4 hc = nc * norm, hs = ns * norm;
+    for (int l = 0; l < lanes; ++l) {
+      const int i = i0 + l;
+      s.x[i] = x[l], s.y[i] = y[l], s.hc[i] = hc[l], s.hs[i] = hs[l];
+    }
   }
 }
 

@@ -2,6 +2,9 @@
 // being the rectangle [0, r] x [0, f(r)] plus the tail beyond r. Constants r and v for 128
 // layers from Marsaglia and Tsang, "The Ziggurat Method for Generating Random Variables" (2000).
 #include <cmath>
+#if defined(__x86_64__) && defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "phormica/sim/rng.h"
 
@@ -40,6 +43,19 @@ const Tables& tables() {
   return t;
 }
 
+// -x when negative, else x: the sign bit flipped by the random bit rather than by a branch that
+// would be mispredicted half of the time (the same bits as negative ? -x : x, zero included). The
+// mask is made from the random bits, known early, and meets x in the vector unit.
+double with_sign(double x, bool negative) {
+#if defined(__x86_64__) && defined(__SSE2__)
+  const __m128d sign = _mm_castsi128_pd(
+      _mm_cvtsi64_si128(static_cast<long long>(static_cast<uint64_t>(negative) << 63)));
+  return _mm_cvtsd_f64(_mm_xor_pd(_mm_set_sd(x), sign));
+#else
+  return negative ? -x : x;
+#endif
+}
+
 }  // namespace
 
 double Rng::normal() {
@@ -50,7 +66,7 @@ double Rng::normal() {
     bool negative = (bits >> 7) & 1;
     double u = static_cast<double>(static_cast<int64_t>(bits >> 11)) * 0x1.0p-53;  // as uniform()
     double x = u * t.edge[layer];
-    if (x < t.edge[layer + 1]) return negative ? -x : x;
+    if (x < t.edge[layer + 1]) return with_sign(x, negative);
     if (layer == 0) {
       // Tail beyond r (Marsaglia 1964): x = r + e1 / r with e2 >= (e1 / r)^2 / 2 ... accepted.
       double a, b;
