@@ -52,6 +52,39 @@ endif()
 # Warnings are errors everywhere.
 add_compile_options(-Wall -Wextra -Werror)
 
+# Host code for x86-64-v3 (AVX2, BMI2, ...) without FMA, so that every operation rounds as in the
+# baseline build and a seed gives the same bits either way (docs/performance.md, "Simulator").
+# AUTO: when the building machine runs such code (the usual case: the tools run where they are
+# built). The asan preset keeps the baseline, so the whole suite also runs the baseline code.
+set(PHORMICA_X86_64_V3 AUTO CACHE STRING
+    "Build host code for x86-64-v3 without FMA: AUTO (if this machine runs it), ON or OFF")
+set_property(CACHE PHORMICA_X86_64_V3 PROPERTY STRINGS AUTO ON OFF)
+if(PHORMICA_PLATFORM STREQUAL "host" AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+  set(_x86_64_v3 ${PHORMICA_X86_64_V3})
+  if(_x86_64_v3 STREQUAL "AUTO")
+    include(CheckCXXSourceRuns)
+    set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v3 -mno-fma")
+    check_cxx_source_runs([=[
+      #include <immintrin.h>
+      int main() {
+        volatile int a = 3;
+        volatile unsigned long long m = 0xF0;
+        __m256i v = _mm256_add_epi32(_mm256_set1_epi32(a), _mm256_set1_epi32(a));
+        __builtin_cpu_init();
+        return _mm256_extract_epi32(v, 7) == 6 && _pdep_u64(5, m) == 0x50 &&
+               __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2") ? 0 : 1;
+      }]=] PHORMICA_RUNS_X86_64_V3)
+    unset(CMAKE_REQUIRED_FLAGS)
+    set(_x86_64_v3 ${PHORMICA_RUNS_X86_64_V3})
+  endif()
+  if(_x86_64_v3)
+    add_compile_options(-march=x86-64-v3 -mno-fma)
+    message(STATUS "Host code for x86-64-v3 (AVX2, no FMA)")
+  else()
+    message(STATUS "Host code for the x86-64 baseline")
+  endif()
+endif()
+
 # Portable robot code: every platform.
 add_subdirectory(shared/rm41)
 add_subdirectory(shared/pfsm)

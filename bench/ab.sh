@@ -1,12 +1,13 @@
 #!/bin/bash
 # Compares two builds of a benchmark on a machine whose speed drifts: runs them alternately,
-# ROUNDS times each (--benchmark_min_time=0.4), and prints the minimum, median and maximum
-# time per iteration of each. docs/performance.md gives its numbers this way.
+# ROUNDS times each (--benchmark_min_time=0.4), pinned to one processor (AB_CPU, default 0: the
+# virtual processors of a shared machine can differ in speed by half), and prints the minimum,
+# median and maximum time per iteration of each. docs/performance.md gives its numbers this way.
 #   bench/ab.sh FILTER BINARY_A BINARY_B [ROUNDS]
 #   bench/ab.sh 'BM_DecisionMaking4State$' old/bench/phormica_bench_sim build/release/bench/phormica_bench_sim 8
 set -euo pipefail
 if [ $# -lt 3 ]; then
-  sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'
   exit 2
 fi
 filter=$1 a=$2 b=$3 rounds=${4:-8}
@@ -19,7 +20,7 @@ for _ in $(seq "$rounds"); do
   for side in A B; do
     bin=$a
     [ "$side" = B ] && bin=$b
-    "$bin" --benchmark_filter="$filter" --benchmark_min_time=0.4 2>/dev/null |
+    taskset -c "${AB_CPU:-0}" "$bin" --benchmark_filter="$filter" --benchmark_min_time=0.4 2>/dev/null |
       awk '/^BM_/ {print $2, $3; exit}' >>"$tmp/$side"
   done
 done

@@ -1,8 +1,25 @@
 // phormica: design, simulate, flash and replay controllers for pheromone-based robot swarms.
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 
 #include "commands.h"
+
+#if defined(__x86_64__) && defined(__AVX2__)
+// A build for x86-64-v3 (PHORMICA_X86_64_V3, docs/performance.md) on a processor without AVX2:
+// say so before any static initialiser runs vector code (priority 101 comes first), in a function
+// compiled for the x86-64 baseline.
+__attribute__((constructor(101), target("arch=x86-64"))) static void require_x86_64_v3() {
+  __builtin_cpu_init();
+  if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("bmi2")) {
+    std::fputs(
+        "phormica: this build uses x86-64-v3 instructions (AVX2, BMI2) that this processor lacks; "
+        "configure with -DPHORMICA_X86_64_V3=OFF and rebuild\n",
+        stderr);
+    std::_Exit(phormica::cli::kExitInternal);
+  }
+}
+#endif
 
 int main(int argc, char** argv) {
   using namespace phormica::cli;
