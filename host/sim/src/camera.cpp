@@ -427,11 +427,25 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
   DenseRows rows;
   rows.count = 0;
   Lanes8 L;
+  // A window within one mask word (every window of a grid up to 64 columns wide, most of wider
+  // ones): an empty row costs one masked load and test.
+  const int w0 = win.c0 / 64, sh0 = win.c0 % 64;
+  const bool one_word = w0 == win.c1 / 64;
+  const uint64_t in_word = (n < 64 ? (uint64_t{1} << n) - 1 : ~uint64_t{0}) << sh0;
   for (int r = win.r0; r <= win.r1; ++r) {
     const size_t row = static_cast<size_t>(r) * wpr;
-    uint64_t bits = window_bits(&s.phe.mask[row], wpr, win.c0, n);
-    if (bits == 0) continue;
-    uint64_t outside = bits & ~window_bits(&m.inside_mask[row], wpr, win.c0, n);
+    uint64_t bits, inside;
+    if (one_word) {
+      const uint64_t word = s.phe.mask[row + w0] & in_word;
+      if (word == 0) continue;
+      bits = word >> sh0;
+      inside = m.inside_mask[row + w0] >> sh0;  // bits beyond the window meet none of `bits`
+    } else {
+      bits = window_bits(&s.phe.mask[row], wpr, win.c0, n);
+      if (bits == 0) continue;
+      inside = window_bits(&m.inside_mask[row], wpr, win.c0, n);
+    }
+    uint64_t outside = bits & ~inside;
     if (outside != 0 && (bits = drop_walled(s, i, win.c0, r, bits, outside)) == 0) continue;
     const float dy = static_cast<float>(m.cell_y[r] - s.y[i]);
     rows.bits[rows.count] = bits;
