@@ -311,6 +311,7 @@ constexpr int kMaxWindowRows = 64;
 struct DenseRows {
   uint64_t bits[kMaxWindowRows], near[kMaxWindowRows];
   float dy[kMaxWindowRows];
+  int row[kMaxWindowRows];  // grid row
   int count;
 };
 
@@ -338,8 +339,8 @@ inline uint64_t window_bits(const uint64_t* words, int words_per_row, int c0, in
 #undef CAMERA_SIMD
 
 // The three variants (both windows, omni only, narrow only) of each build.
-using RowsFn = void (*)(const float*, const DenseRows&, const Occluders&, const Shadows&, float,
-                        float, Lanes8&);
+using RowsFn = void (*)(const float*, const DenseRows&, int, int, const Occluders&, const Shadows&,
+                        float, float, Lanes8&);
 struct RowsKernels {
   RowsFn both, omni, narrow;
 };
@@ -410,6 +411,23 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
                            float c, float sn, const Mode& mode, Acc& a) {
   const CompiledMission& m = *s.cm;
   const int n = win.c1 - win.c0 + 1, wpr = m.words_per_row;
+  // First the window rows holding pheromone, each with one masked load and test when the window
+  // lies within one mask word (every window of a grid up to 64 columns wide, most of wider ones);
+  // the set-up below is for windows with some.
+  const int w0 = win.c0 / 64, sh0 = win.c0 % 64;
+  const bool one_word = w0 == win.c1 / 64;
+  const uint64_t in_word = (n < 64 ? (uint64_t{1} << n) - 1 : ~uint64_t{0}) << sh0;
+  DenseRows rows;
+  rows.count = 0;
+  for (int r = win.r0; r <= win.r1; ++r) {
+    const size_t row = static_cast<size_t>(r) * wpr;
+    const uint64_t bits = one_word ? (s.phe.mask[row + w0] & in_word) >> sh0
+                                   : window_bits(&s.phe.mask[row], wpr, win.c0, n);
+    rows.bits[rows.count] = bits;
+    rows.row[rows.count] = r;
+    rows.count += bits != 0;
+  }
+  if (rows.count == 0) return;
   alignas(32) float dxs[kMaxWindowCols + kLanes];
   const double* cell_x = &m.cell_x[win.c0];
   const double x = s.x[i];
@@ -418,47 +436,35 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
   for (; k < (n + kLanes - 1) / kLanes * kLanes; ++k) dxs[k] = 1.0f;  // padding, 1 m: out
   Shadows shadows;
   shadows_of(occ, shadows);
-  // The rows holding cells to scan, then one kernel call for all of them; when only presence is
-  // asked, one call per row, stopping at the first row that answers.
+  // Then per row: the cells behind a wall dropped, the offset and the occluders reaching it; one
+  // kernel call for all of them, or, when only presence is asked, one per row up to the first
+  // row that answers.
   const RowsKernels& kernels = *g_rows.load(std::memory_order_relaxed);
   const RowsFn scan =
       !mode.narrow_only() ? (mode.needs_narrow() ? kernels.both : kernels.omni) : kernels.narrow;
   const bool presence = !mode.sums();
-  DenseRows rows;
-  rows.count = 0;
   Lanes8 L;
-  // A window within one mask word (every window of a grid up to 64 columns wide, most of wider
-  // ones): an empty row costs one masked load and test.
-  const int w0 = win.c0 / 64, sh0 = win.c0 % 64;
-  const bool one_word = w0 == win.c1 / 64;
-  const uint64_t in_word = (n < 64 ? (uint64_t{1} << n) - 1 : ~uint64_t{0}) << sh0;
-  for (int r = win.r0; r <= win.r1; ++r) {
+  int kept = 0;
+  for (int q = 0; q < rows.count; ++q) {
+    const int r = rows.row[q];
     const size_t row = static_cast<size_t>(r) * wpr;
-    uint64_t bits, inside;
-    if (one_word) {
-      const uint64_t word = s.phe.mask[row + w0] & in_word;
-      if (word == 0) continue;
-      bits = word >> sh0;
-      inside = m.inside_mask[row + w0] >> sh0;  // bits beyond the window meet none of `bits`
-    } else {
-      bits = window_bits(&s.phe.mask[row], wpr, win.c0, n);
-      if (bits == 0) continue;
-      inside = window_bits(&m.inside_mask[row], wpr, win.c0, n);
-    }
-    uint64_t outside = bits & ~inside;
+    uint64_t bits = rows.bits[q];
+    const uint64_t inside = one_word ? m.inside_mask[row + w0] >> sh0  // beyond n: not in `bits`
+                                     : window_bits(&m.inside_mask[row], wpr, win.c0, n);
+    const uint64_t outside = bits & ~inside;
     if (outside != 0 && (bits = drop_walled(s, i, win.c0, r, bits, outside)) == 0) continue;
     const float dy = static_cast<float>(m.cell_y[r] - s.y[i]);
-    rows.bits[rows.count] = bits;
-    rows.dy[rows.count] = dy;
-    rows.near[rows.count++] = row_occluders(occ, shadows, dy);
+    rows.bits[kept] = bits;
+    rows.dy[kept] = dy;
+    rows.near[kept] = row_occluders(occ, shadows, dy);
+    ++kept;
     if (presence) {
-      scan(dxs, rows, occ, shadows, c, sn, L);
-      rows.count = 0;
+      scan(dxs, rows, kept - 1, kept, occ, shadows, c, sn, L);
       // A count is above 0 exactly when one of its lanes is.
       if ((!mode.omni || any_lane(L.no)) && (!mode.narrow || any_lane(L.nn))) break;
     }
   }
-  if (rows.count > 0) scan(dxs, rows, occ, shadows, c, sn, L);
+  if (!presence) scan(dxs, rows, 0, kept, occ, shadows, c, sn, L);
   add_lanes(L, a);
 }
 #else

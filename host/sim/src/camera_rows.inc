@@ -7,15 +7,16 @@
 // Before including: CAMERA_ROWS_NAME (the function's name) and CAMERA_SIMD (the simd_lanes.h
 // namespace of the build: its sqrt and any).
 
-// The cells of the window rows (camera.cpp, DenseRows: each row's bits are window columns,
+// The cells of window rows [first, end) (camera.cpp, DenseRows: each row's bits are window columns,
 // 8-groups at dxs) that count: in 4.5..30 cm, not hidden by one of the occluders in the row's set
 // (bit k: occ's k-th, floor shadow in sh); their contributions are added to `acc` lane by lane
 // (camera.cpp, Lanes8). kOmni, kNarrow: which window's sums and counts are wanted; with the omni
 // window not wanted, cells outside the narrow one are dropped first (before the square root), and
 // groups without one are skipped; they would only have added zeros to the narrow sums.
 template <bool kOmni, bool kNarrow>
-static inline void CAMERA_ROWS_NAME(const float* dxs, const DenseRows& rows, const Occluders& occ,
-                                    const Shadows& sh, float c, float sn, Lanes8& acc) {
+static inline void CAMERA_ROWS_NAME(const float* dxs, const DenseRows& rows, int first, int end,
+                                    const Occluders& occ, const Shadows& sh, float c, float sn,
+                                    Lanes8& acc) {
   static_assert(kOmni || kNarrow, "one window at least");
   const float t0 = static_cast<float>(kFloorT0);
   const float kMin = static_cast<float>(rm41::kBlobMinDistanceCm);
@@ -24,7 +25,7 @@ static inline void CAMERA_ROWS_NAME(const float* dxs, const DenseRows& rows, con
   const I8 abs_mask = I8{} + 0x7FFFFFFF;
   F8 ox = acc.ox, oy = acc.oy, nx = acc.nx, ny = acc.ny;
   I8 no = acc.no, nn = acc.nn;
-  for (int row = 0; row < rows.count; ++row) {
+  for (int row = first; row < end; ++row) {
     const float dy = rows.dy[row];
     const uint64_t near = rows.near[row];
     uint64_t bits = rows.bits[row];
