@@ -417,12 +417,15 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
   const int w0 = win.c0 / 64, sh0 = win.c0 % 64;
   const bool one_word = w0 == win.c1 / 64;
   const uint64_t in_word = (n < 64 ? (uint64_t{1} << n) - 1 : ~uint64_t{0}) << sh0;
+  // The window's bits of grid row r in a row-mask array (the pheromone's or the inside mask).
+  const auto bits_of = [&](const std::vector<uint64_t>& masks, int r) {
+    const size_t row = static_cast<size_t>(r) * wpr;
+    return one_word ? (masks[row + w0] & in_word) >> sh0 : window_bits(&masks[row], wpr, win.c0, n);
+  };
   DenseRows rows;
   rows.count = 0;
   for (int r = win.r0; r <= win.r1; ++r) {
-    const size_t row = static_cast<size_t>(r) * wpr;
-    const uint64_t bits = one_word ? (s.phe.mask[row + w0] & in_word) >> sh0
-                                   : window_bits(&s.phe.mask[row], wpr, win.c0, n);
+    const uint64_t bits = bits_of(s.phe.mask, r);
     rows.bits[rows.count] = bits;
     rows.row[rows.count] = r;
     rows.count += bits != 0;
@@ -447,11 +450,8 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
   int kept = 0;
   for (int q = 0; q < rows.count; ++q) {
     const int r = rows.row[q];
-    const size_t row = static_cast<size_t>(r) * wpr;
     uint64_t bits = rows.bits[q];
-    const uint64_t inside = one_word ? m.inside_mask[row + w0] >> sh0  // beyond n: not in `bits`
-                                     : window_bits(&m.inside_mask[row], wpr, win.c0, n);
-    const uint64_t outside = bits & ~inside;
+    const uint64_t outside = bits & ~bits_of(m.inside_mask, r);
     if (outside != 0 && (bits = drop_walled(s, i, win.c0, r, bits, outside)) == 0) continue;
     const float dy = static_cast<float>(m.cell_y[r] - s.y[i]);
     rows.bits[kept] = bits;
