@@ -55,20 +55,10 @@ float sanitise_ground(float v) {
   return v > 1.0f ? 1.0f : v;
 }
 
-// Counted without branches (a value is never both below 0.1 and above 0.95), which the compilers
-// turn into a few vector compares; the same counts as testing value by value.
+// The window's reading from its class totals.
 float classify_window(const GroundWindow& window) {
-  int black = 0;
-  int white = 0;
-  for (int step = 0; step < kGroundWindowSteps; ++step) {
-    for (int j = 0; j < kGroundCount; ++j) {
-      const float v = window.values[step][j];
-      black += v < kBlackBelow;
-      white += v > kWhiteAbove;
-    }
-  }
-  if (black > kMajority) return 0.0f;
-  if (white > kMajority) return 1.0f;
+  if (window.black_total > kMajority) return 0.0f;
+  if (window.white_total > kMajority) return 1.0f;
   return 0.5f;
 }
 
@@ -102,8 +92,11 @@ bool in_range(const Blob& blob) {
 
 void reset_ground_window(GroundWindow& window) {
   for (uint8_t step = 0; step < kGroundWindowSteps; ++step) {
-    for (uint8_t j = 0; j < kGroundCount; ++j) window.values[step][j] = 1.0f;
+    window.black[step] = 0;
+    window.white[step] = kGroundCount;  // before the episode: white
   }
+  window.black_total = 0;
+  window.white_total = kGroundWindowSteps * kGroundCount;
   window.filled = 0;
   window.next = 0;
 }
@@ -141,11 +134,21 @@ void aggregate_proximity(const float proximity[kProximityCount], Perception& out
 void update_ground(GroundWindow& window, const float ground[kGroundCount], Perception& out) {
   const bool white_start = window.filled < kWhiteStartSteps;
   const uint8_t slot = window.next < kGroundWindowSteps ? window.next : 0;
+  uint8_t black = 0;
+  uint8_t white = 0;
   for (uint8_t j = 0; j < kGroundCount; ++j) {
     const float v = sanitise_ground(ground[j]);
     out.ground[j] = v;
-    window.values[slot][j] = white_start ? 1.0f : v;
+    black = static_cast<uint8_t>(black + (v < kBlackBelow));
+    white = static_cast<uint8_t>(white + (v > kWhiteAbove));
   }
+  if (white_start) black = 0, white = kGroundCount;
+  // The totals lose the overwritten slot and gain the new one; a slot's counts are at most 3,
+  // so the totals stay within 0..15.
+  window.black_total = static_cast<uint8_t>(window.black_total - window.black[slot] + black);
+  window.white_total = static_cast<uint8_t>(window.white_total - window.white[slot] + white);
+  window.black[slot] = black;
+  window.white[slot] = white;
   window.next = static_cast<uint8_t>((slot + 1) % kGroundWindowSteps);
   if (window.filled < kGroundWindowSteps) ++window.filled;
   out.ground_reading = classify_window(window);

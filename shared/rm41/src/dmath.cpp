@@ -265,12 +265,6 @@ float sqrt_f32(float x) {
   return static_cast<float>(::sqrt(static_cast<double>(x)));
 }
 
-double length(float x, float y) {
-  const double xd = static_cast<double>(x);
-  const double yd = static_cast<double>(y);
-  return ::sqrt(xd * xd + yd * yd);
-}
-
 }  // namespace dmath
 }  // namespace rm41
 }  // namespace phormica

@@ -5,6 +5,7 @@
 #include <math.h>
 
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 #include <vector>
 
@@ -198,6 +199,50 @@ TEST(GroundWindow, ResetRestartsTheWhiteStart) {
   run_ground(w, 0, 0, 0, 9);
   reset_ground_window(w);
   EXPECT_EQ(run_ground(w, 0, 0, 0, 2), (std::vector<float>{1.0f, 1.0f}));
+}
+
+TEST(GroundWindow, SameReadingAsRecountingTheLastFifteenValues) {
+  // Long sequences of values at and around the thresholds (and NaN, out-of-range values), against
+  // a plain recount of the 15 values the reference model keeps: the last 5 steps, with the steps
+  // before the episode and its steps 1 and 2 white.
+  const float pool[] = {0.0f, next_down(0.1f), 0.1f, 0.5f, 0.95f, next_up(0.95f),
+                        1.0f, -2.0f,           3.0f, NAN,  0.05f, 0.99f};
+  uint32_t state = 12345;
+  const auto draw = [&] {
+    state = state * 1664525u + 1013904223u;  // Numerical Recipes LCG
+    return pool[(state >> 16) % (sizeof pool / sizeof pool[0])];
+  };
+  int seen[3] = {0, 0, 0};  // black, gray, white readings
+  for (int episode = 0; episode < 20; ++episode) {
+    GroundWindow w;
+    reset_ground_window(w);
+    std::vector<std::vector<float>> history;
+    for (int step = 1; step <= 300; ++step) {
+      std::vector<float> g = {draw(), draw(), draw()};
+      // Episodes of mostly one class, so that both majorities are reached.
+      if (episode % 3 == 1 && step % 4 != 0) g = {0.0f, 0.05f, next_down(0.1f)};
+      if (episode % 3 == 2 && step % 4 != 0) g = {1.0f, 0.99f, next_up(0.95f)};
+      history.push_back(step <= 2 ? std::vector<float>{1.0f, 1.0f, 1.0f} : g);
+      int black = 0, white = 0;
+      for (int k = 0; k < 5; ++k) {
+        const int at = static_cast<int>(history.size()) - 1 - k;
+        for (int j = 0; j < 3; ++j) {
+          float v = at >= 0 ? history[static_cast<size_t>(at)][static_cast<size_t>(j)] : 1.0f;
+          if (std::isnan(v)) v = 0.5f;
+          black += v < 0.1;
+          white += v > 0.95;
+        }
+      }
+      const float expected = black > 10 ? 0.0f : (white > 10 ? 1.0f : 0.5f);
+      Perception p = fresh();
+      update_ground(w, g.data(), p);
+      ASSERT_EQ(p.ground_reading, expected) << "episode " << episode << " step " << step;
+      ++seen[static_cast<int>(expected * 2)];
+    }
+  }
+  EXPECT_GT(seen[0], 100);
+  EXPECT_GT(seen[1], 100);
+  EXPECT_GT(seen[2], 100);
 }
 
 TEST(GroundWindow, RawReadingsAreReportedAndSanitised) {

@@ -32,6 +32,7 @@
 #ifndef PHORMICA_RM41_DMATH_H
 #define PHORMICA_RM41_DMATH_H
 
+#include <math.h>
 #include <stdint.h>
 
 #include "phormica/rm41/compat.h"
@@ -61,8 +62,13 @@ PHORMICA_NODISCARD float exp_f32(float x);
 PHORMICA_NODISCARD float sqrt_f32(float x);
 
 // Length of (x, y) computed in double, so that it is zero only for the zero vector (no underflow
-// of x * x for tiny float components) and never smaller than |x| or |y|.
-PHORMICA_NODISCARD double length(float x, float y);
+// of x * x for tiny float components) and never smaller than |x| or |y|. Inline: the behaviours
+// take it for every goal on every control step.
+PHORMICA_NODISCARD inline double length(float x, float y) {
+  const double xd = static_cast<double>(x);
+  const double yd = static_cast<double>(y);
+  return ::sqrt(xd * xd + yd * yd);
+}
 
 // --- sincos_f32 ---------------------------------------------------------------------------------
 namespace detail {

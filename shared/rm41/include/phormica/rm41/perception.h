@@ -30,9 +30,13 @@ struct ColourSummary {
 };
 
 // Sliding window of the last 5 steps of the 3 ground sensors (thesis RM 4.1; reference code).
+// Only each value's class matters to the reading, so a slot keeps how many of its 3 values are
+// black and how many white, and the window keeps their totals, updated as slots are overwritten.
 constexpr uint8_t kGroundWindowSteps = 5;
 struct GroundWindow {
-  float values[kGroundWindowSteps][kGroundCount];
+  uint8_t black[kGroundWindowSteps];  // per slot: sensors below the black threshold (0..3)
+  uint8_t white[kGroundWindowSteps];  // per slot: sensors above the white threshold (0..3)
+  uint8_t black_total, white_total;   // over the 5 slots (0..15)
   uint8_t filled;  // steps recorded since the episode started, saturates at kGroundWindowSteps
                    // (steps 1 and 2 are recorded as white: see update_ground() in derive.h)
   uint8_t next;    // ring index of the next step to overwrite
