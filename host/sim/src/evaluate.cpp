@@ -26,10 +26,12 @@ class PfsmDriver {
       pfsm::reset(controller_, controller_seed, static_cast<uint32_t>(i), states_[i]);
     }
     const bool pfsm_kind = controller.kind == pfsm::Kind::kPfsm;
+    const bool ground = !(lazy && pfsm_kind) || tests_floor(controller.pfsm);
     for (int s = 0; s < pfsm::kMaxStates; ++s) {
       needs_[s] = (lazy && pfsm_kind && s < controller.pfsm.state_count)
                       ? needs_of_state(controller.pfsm, s)
                       : Needs{};
+      needs_[s].ground = ground;
     }
   }
   Needs needs(int robot) const {
@@ -81,6 +83,23 @@ Needs needs_of_state(const pfsm::Pfsm& pfsm, int state) {
     (t.fov == pfsm::Fov::kNarrow ? n.detect_narrow : n.detect_omni) |= bit;
   }
   return n;
+}
+
+bool tests_floor(const pfsm::Pfsm& pfsm) {
+  for (int s = 0; s < pfsm.state_count && s < pfsm::kMaxStates; ++s) {
+    const pfsm::State& st = pfsm.states[s];
+    for (uint8_t k = 0; k < st.transition_count && k < pfsm::kMaxTransitions; ++k) {
+      switch (st.transitions[k].condition) {
+        case pfsm::Condition::kFixedProbability:
+        case pfsm::Condition::kColourDetected:
+        case pfsm::Condition::kPheromoneDetected:
+          break;
+        default:  // the floor conditions, and any unknown one to stay on the safe side
+          return true;
+      }
+    }
+  }
+  return false;
 }
 
 const char* describe(Status status) {

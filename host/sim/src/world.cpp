@@ -67,9 +67,14 @@ void World::perceive(int robot, const Needs& needs, rm41::Perception& out) {
   float prox[rm41::kProximityCount];
   proximity(s, robot, needs.proximity, prox);
   rm41::aggregate_proximity(prox, out);
-  float gr[rm41::kGroundCount];
-  ground(s, robot, gr);
-  rm41::update_ground(s.ground_window[robot], gr, out);
+  if (needs.ground) {
+    float gr[rm41::kGroundCount];
+    ground(s, robot, gr);
+    rm41::update_ground(s.ground_window[robot], gr, out);
+  } else {
+    for (float& g : out.ground) g = 0.0f;
+    out.ground_reading = 0.5f;
+  }
   camera_summary(s, robot, needs, out.colours);
 }
 

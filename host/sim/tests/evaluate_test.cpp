@@ -64,7 +64,9 @@ TEST(Evaluate, SameHashWhileOtherRunsGoOnInOtherThreads) {
 }
 
 TEST(Evaluate, LazyPerceptionChangesNothing) {
-  for (const auto& blob : {samples::four_state_pheromone(), samples::mixed_fov()}) {
+  // mixed_fov and Random-Walk test no floor: their runs drop the ground window too.
+  for (const auto& blob :
+       {samples::four_state_pheromone(), samples::mixed_fov(), samples::random_walk()}) {
     for (const char* name : {"decision_making", "stop", "rendezvous_point_gate"}) {
       auto m = test::builtin(name);
       for (uint64_t seed : {1, 2, 3}) {
@@ -73,6 +75,27 @@ TEST(Evaluate, LazyPerceptionChangesNothing) {
             << name << " seed " << seed << " blob of " << blob.size() << " bytes";
       }
     }
+  }
+}
+
+TEST(Evaluate, TheGroundWindowIsKeptExactlyForFloorConditions) {
+  const auto tests_floor_of = [](const std::vector<uint8_t>& blob) {
+    pfsm::Controller c{};
+    EXPECT_EQ(pfsm::decode(blob.data(), blob.size(), c).status, pfsm::DecodeStatus::kOk);
+    return tests_floor(c.pfsm);
+  };
+  EXPECT_TRUE(tests_floor_of(samples::four_state_pheromone()));  // white floor in state 3
+  EXPECT_FALSE(tests_floor_of(samples::mixed_fov()));
+  EXPECT_FALSE(tests_floor_of(samples::random_walk()));
+  // Each floor condition alone, on the last transition of the last state, is found.
+  for (auto condition :
+       {pfsm::Condition::kBlackFloor, pfsm::Condition::kGrayFloor, pfsm::Condition::kWhiteFloor}) {
+    pfsm::Controller c{};
+    EXPECT_EQ(pfsm::decode(samples::mixed_fov().data(), samples::mixed_fov().size(), c).status,
+              pfsm::DecodeStatus::kOk);
+    pfsm::State& last = c.pfsm.states[c.pfsm.state_count - 1];
+    last.transitions[last.transition_count - 1].condition = condition;
+    EXPECT_TRUE(tests_floor(c.pfsm)) << static_cast<int>(condition);
   }
 }
 

@@ -71,8 +71,13 @@ Result evaluate(const std::shared_ptr<const CompiledMission>& mission, const uin
                 size_t size, uint64_t seed, Trace* trace = nullptr, EvalOptions options = {});
 
 // What the interpreter reads in PFSM state `state`: its behaviour's inputs (full summaries) and
-// its outgoing conditions' (presence in the condition's fov); the ground window is always kept.
+// its outgoing conditions' (presence in the condition's fov). Its `ground` is left true: the
+// ground window is a property of the whole controller (tests_floor).
 Needs needs_of_state(const pfsm::Pfsm& pfsm, int state);
+
+// Whether a transition of any state tests the floor (black, gray, white floor, or an unknown
+// condition): only then does the run keep the ground sensors and their window.
+bool tests_floor(const pfsm::Pfsm& pfsm);
 
 // Runs a world to its end with any driver providing
 //   Needs needs(int robot);

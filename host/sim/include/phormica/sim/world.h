@@ -60,6 +60,10 @@ struct Needs {
   // these colours, unless also in `colours`, the other window reads 0 (or 0 / 1 when detected).
   uint8_t sums_omni = 0;
   uint8_t sums_narrow = 0;
+  // The ground sensors and their window. Only floor conditions read the window, and it holds the
+  // last 5 steps, so a controller drops it for the whole run or not at all; without it the ground
+  // readings are 0 and the window's reading 0.5.
+  bool ground = true;
 };
 
 // Mission compiled for simulation: geometry precomputed, immutable, shareable between threads.
