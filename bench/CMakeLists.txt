@@ -6,7 +6,7 @@ add_executable(phormica_bench_codec codec_bench.cpp)
 target_link_libraries(phormica_bench_codec PRIVATE phormica::pfsm benchmark::benchmark)
 
 add_executable(phormica_bench_design design_bench.cpp)
-target_link_libraries(phormica_bench_design PRIVATE phormica::design benchmark::benchmark)
+target_link_libraries(phormica_bench_design PRIVATE phormica::design phormica::sim benchmark::benchmark)
 
 add_executable(phormica_bench_interpreter interpreter_bench.cpp)
 target_link_libraries(phormica_bench_interpreter PRIVATE phormica::pfsm benchmark::benchmark)

@@ -1,7 +1,9 @@
 // What a design costs besides simulation: sampling, encoding, racing statistics and bookkeeping
 // for a full 100 000-run Habanero design, with a trivial evaluator (a few hundred nanoseconds:
 // decode the blob, score a handful of controller features, add seed noise) standing in for the
-// simulator. Results and the command: docs/performance.md, "Design overhead".
+// simulator. Results and the command: docs/performance.md, "Design overhead". And what the
+// simulation part costs: DECISION MAKING runs of controllers sampled as a design's first iteration
+// samples them (uniformly from the grammar), the mix the design's speed depends on.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -13,6 +15,8 @@
 #include "phormica/design/sampling.h"
 #include "phormica/design/stats.h"
 #include "phormica/pfsm/codec.h"
+#include "phormica/sim/evaluate.h"
+#include "phormica/sim/mission_io.h"
 
 namespace {
 
@@ -96,6 +100,29 @@ void BM_FriedmanConover(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FriedmanConover)->Args({5, 100})->Args({20, 20})->Args({100, 8});
+
+// One DECISION MAKING run each of 64 controllers sampled uniformly (design seed 5), each on its own
+// seed, twice over: the time per iteration is the mean over that fixed mix.
+void BM_SampledControllerRuns(benchmark::State& state) {
+  const Grammar g = habanero::grammar();
+  const Encoder encoder = habanero_encoder(g);
+  Rng rng(5);
+  std::vector<std::vector<uint8_t>> blobs;
+  for (int i = 0; i < 64; ++i) blobs.push_back(encoder(sample_uniform(g, rng)));
+  const auto mission = sim::compile(sim::load_mission("decision_making"));
+  size_t k = 0;
+  for (auto _ : state) {
+    const auto& blob = blobs[k % blobs.size()];
+    const sim::Result r = sim::evaluate(mission, blob.data(), blob.size(), k % blobs.size() + 1);
+    if (r.status != sim::Status::kOk) {
+      state.SkipWithError(sim::describe(r.status));
+      return;
+    }
+    benchmark::DoNotOptimize(r.score);
+    ++k;
+  }
+}
+BENCHMARK(BM_SampledControllerRuns)->Unit(benchmark::kMillisecond)->Iterations(128);
 
 }  // namespace
 
