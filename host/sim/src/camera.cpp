@@ -29,7 +29,9 @@ namespace {
 constexpr float kRadius = static_cast<float>(kBodyRadiusM);
 constexpr float kRadius2 = kRadius * kRadius;
 constexpr double kFloorT0 = (kCameraHeightM - kBodyHeightM) / kCameraHeightM;
-const float kTanNarrow = static_cast<float>(std::tan(0.26));  // habanero-modules.md: 0.26 rad
+constexpr double kNarrowHalfAngle = 0.26;  // habanero-modules.md
+const float kTanNarrow = static_cast<float>(std::tan(kNarrowHalfAngle));
+const double kCosNarrow = std::cos(kNarrowHalfAngle), kSinNarrow = std::sin(kNarrowHalfAngle);
 constexpr int kMagenta = static_cast<int>(rm41::Colour::kMagenta);
 constexpr int kMaxOccluders = 1024;
 // Squared distances that are surely outside 4.5..30 cm (kept loose so that the exact test on
@@ -246,13 +248,39 @@ Window window(const World::State& s, int i) {
                 std::min(g.rows - 1, floor_int((s.y[i] + reach - g.y0_m) / g.spacing_m))};
 }
 
-// Every visible pheromone cell within 4.5..30 cm of robot i, one set bit at a time (any arena).
-void summarise_cells_sparse(const World::State& s, int i, const Occluders& occ, float c, float sn,
-                            const Mode& mode, Acc& a) {
+// The part of window `win` that can hold cells of robot i's narrow window: the bounding box of the
+// sector within 0.30 m and 0.26 rad of the heading, widened by 1 mm (float rounding in the narrow
+// and range tests is below 1e-6 m here). Cells outside it fail the narrow test or the range test,
+// so they can be skipped when nothing is asked of the omni window.
+Window narrow_part(const World::State& s, int i, const Window& win) {
+  const PheromoneGrid& g = s.cm->grid;
+  const double reach = rm41::kBlobMaxDistanceCm / 100.0, margin = 1e-3;
+  const double c = s.hc[i], sn = s.hs[i];
+  const double ca = kCosNarrow, sa = kSinNarrow;
+  // The sector's corners: the camera and the ends of its two edges.
+  const double ax = reach * (c * ca + sn * sa), ay = reach * (sn * ca - c * sa);  // heading - 0.26
+  const double bx = reach * (c * ca - sn * sa), by = reach * (sn * ca + c * sa);  // heading + 0.26
+  double x0 = std::min({0.0, ax, bx}), x1 = std::max({0.0, ax, bx});
+  double y0 = std::min({0.0, ay, by}), y1 = std::max({0.0, ay, by});
+  // The arc reaches an axis direction when that direction lies within 0.26 rad of the heading.
+  const double within = ca - 1e-9;
+  if (c >= within) x1 = reach;
+  if (-c >= within) x0 = -reach;
+  if (sn >= within) y1 = reach;
+  if (-sn >= within) y0 = -reach;
+  const double x = s.x[i], y = s.y[i];
+  return Window{std::max(win.c0, ceil_int((x + x0 - margin - g.x0_m) / g.spacing_m)),
+                std::min(win.c1, floor_int((x + x1 + margin - g.x0_m) / g.spacing_m)),
+                std::max(win.r0, ceil_int((y + y0 - margin - g.y0_m) / g.spacing_m)),
+                std::min(win.r1, floor_int((y + y1 + margin - g.y0_m) / g.spacing_m))};
+}
+
+// Every visible pheromone cell of the window within 4.5..30 cm of robot i, one set bit at a time
+// (any arena).
+void summarise_cells_sparse(const World::State& s, int i, const Window& win, const Occluders& occ,
+                            float c, float sn, const Mode& mode, Acc& a) {
   const CompiledMission& m = *s.cm;
   const PheromoneGrid& g = m.grid;
-  const Window win = window(s, i);
-  if (win.empty()) return;
   const float t0 = static_cast<float>(kFloorT0);
   const int w0 = win.c0 / 64, w1 = win.c1 / 64;
   for (int r = win.r0; r <= win.r1 && !mode.done(a); ++r) {
@@ -407,8 +435,10 @@ uint64_t drop_walled(const World::State& s, int i, int c0, int r, uint64_t bits,
   return bits;
 }
 
-void summarise_cells_dense(const World::State& s, int i, const Window& win, const Occluders& occ,
-                           float c, float sn, const Mode& mode, Acc& a) {
+// `part` (within `win`): the rows and columns to scan; the lanes are counted from win.c0 whatever
+// the part, so that the same cells give the same sums.
+void summarise_cells_dense(const World::State& s, int i, const Window& win, const Window& part,
+                           const Occluders& occ, float c, float sn, const Mode& mode, Acc& a) {
   const CompiledMission& m = *s.cm;
   const int n = win.c1 - win.c0 + 1, wpr = m.words_per_row;
   // First the window rows holding pheromone, each with one masked load and test when the window
@@ -422,10 +452,12 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
     const size_t row = static_cast<size_t>(r) * wpr;
     return one_word ? (masks[row + w0] & in_word) >> sh0 : window_bits(&masks[row], wpr, win.c0, n);
   };
+  const int pn = part.c1 - part.c0 + 1, po = part.c0 - win.c0;
+  const uint64_t part_cols = (pn < 64 ? (uint64_t{1} << pn) - 1 : ~uint64_t{0}) << po;
   DenseRows rows;
   rows.count = 0;
-  for (int r = win.r0; r <= win.r1; ++r) {
-    const uint64_t bits = bits_of(s.phe.mask, r);
+  for (int r = part.r0; r <= part.r1; ++r) {
+    const uint64_t bits = bits_of(s.phe.mask, r) & part_cols;
     rows.bits[rows.count] = bits;
     rows.row[rows.count] = r;
     rows.count += bits != 0;
@@ -470,19 +502,21 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
 #else
 constexpr int kMaxWindowCols = 0, kMaxWindowRows = 0;
 constexpr int kMaxDenseOccluders = 0;
-void summarise_cells_dense(const World::State&, int, const Window&, const Occluders&, float, float,
-                           const Mode&, Acc&) {}
+void summarise_cells_dense(const World::State&, int, const Window&, const Window&, const Occluders&,
+                           float, float, const Mode&, Acc&) {}
 #endif
 
 void summarise_cells(const World::State& s, int i, const Occluders& occ, float c, float sn,
                      const Mode& mode, Acc& a) {
   const Window win = window(s, i);
   if (win.empty()) return;
+  const Window part = mode.narrow_only() ? narrow_part(s, i, win) : win;
+  if (part.empty()) return;
   if (s.cm->convex && win.c1 - win.c0 + 1 <= kMaxWindowCols &&
       win.r1 - win.r0 + 1 <= kMaxWindowRows && occ.count <= kMaxDenseOccluders) {
-    summarise_cells_dense(s, i, win, occ, c, sn, mode, a);
+    summarise_cells_dense(s, i, win, part, occ, c, sn, mode, a);
   } else {
-    summarise_cells_sparse(s, i, occ, c, sn, mode, a);
+    summarise_cells_sparse(s, i, part, occ, c, sn, mode, a);
   }
 }
 

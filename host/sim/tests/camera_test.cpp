@@ -166,6 +166,51 @@ TEST(Camera, FastSummaryEqualsTheBlobListSummary) {
   }
 }
 
+// With nothing asked of the omni window the scan covers only the box around the narrow sector;
+// the narrow window's sums and counts must keep their bits (dense scan: decision_making and the
+// scal_stop arenas, two mask words per row in the large one; sparse: the gate's interior wall).
+TEST(Camera, NarrowOnlyScansGiveTheNarrowWindowOfTheFullScan) {
+  int compared = 0;
+  for (const char* name :
+       {"decision_making", "scal_stop_s_22", "scal_stop_l_22", "rendezvous_point_gate"}) {
+    SCOPED_TRACE(name);
+    auto cm = test::builtin(name);
+    for (uint64_t seed = 1; seed <= 20; ++seed) {
+      World w(cm, seed);
+      Rng rng(seed * 104729);
+      for (int k = 0; k < 120; ++k) {
+        w.lay_pheromone_at(rng.uniform(cm->min_x, cm->max_x), rng.uniform(cm->min_y, cm->max_y),
+                           0.045);
+      }
+      for (int i = 0; i < w.robots(); ++i) {  // and a trail ahead of every robot
+        const Pose p = w.pose(i);
+        for (double d = 0.06; d < 0.32; d += 0.03) {
+          w.lay_pheromone_at(p.x + d * std::cos(p.yaw), p.y + d * std::sin(p.yaw), 0.02);
+        }
+      }
+      w.begin_step();
+      const uint8_t magenta = 1u << kMagenta;
+      Needs sums{true, 0}, detect{true, 0};
+      sums.sums_narrow = magenta;
+      detect.detect_narrow = magenta;
+      for (int i = 0; i < w.robots(); ++i) {
+        rm41::Perception full{}, only{}, presence{};
+        w.perceive(i, Needs{}, full);
+        w.perceive(i, sums, only);
+        w.perceive(i, detect, presence);
+        const auto &f = full.colours[kMagenta], &o = only.colours[kMagenta];
+        EXPECT_EQ(std::memcmp(&f.sum_narrow, &o.sum_narrow, sizeof f.sum_narrow), 0)
+            << "robot " << i << " seed " << seed;
+        EXPECT_EQ(f.count_narrow, o.count_narrow) << "robot " << i << " seed " << seed;
+        EXPECT_EQ(presence.colours[kMagenta].count_narrow, f.count_narrow > 0 ? 1 : 0)
+            << "robot " << i << " seed " << seed;
+        compared += f.count_narrow > 0;
+      }
+    }
+  }
+  EXPECT_GT(compared, 300);  // the scenes do put pheromone in the narrow windows
+}
+
 // The dense scan's kernels (AVX2 where the processor has it, the SSE2 baseline) give the same
 // bits, so a run's result does not depend on the machine. Without AVX2 both are the baseline.
 TEST(Camera, DenseKernelsGiveTheSameBits) {
