@@ -36,6 +36,12 @@ target_link_libraries(phormica_sim PUBLIC phormica::rm41 phormica::pfsm PRIVATE 
 target_compile_features(phormica_sim PUBLIC cxx_std_20)
 # Same floating-point results whatever the optimiser does with a * b + c.
 target_compile_options(phormica_sim PRIVATE -ffp-contract=off)
+# Small fixed-size zeroings (a robot's colour summaries, the camera's lane sums) as vector stores:
+# GCC's generic tuning makes them `rep stos`, whose start-up costs more than the stores.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(phormica_sim PRIVATE
+    -mmemset-strategy=vector_loop:1024:noalign,libcall:-1:noalign)
+endif()
 
 # Rendering (top view PNG, video) with OpenCV core, imgproc, imgcodecs, videoio. Debian 12's
 # split -dev packages ship no CMake config, so the libraries are found one by one.

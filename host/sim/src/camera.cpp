@@ -329,8 +329,8 @@ using simd::F8;
 using simd::I8;
 
 struct Lanes8 {
-  F8 ox{}, oy{}, nx{}, ny{};
-  I8 no{}, nn{};
+  F8 ox, oy, nx, ny;
+  I8 no, nn;
 };
 
 // The window rows that hold cells to scan: their window bits, offset dy from the camera and the
@@ -479,6 +479,8 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
       !mode.narrow_only() ? (mode.needs_narrow() ? kernels.both : kernels.omni) : kernels.narrow;
   const bool presence = !mode.sums();
   Lanes8 L;
+  L.ox = L.oy = L.nx = L.ny = F8{};
+  L.no = L.nn = I8{};
   int kept = 0;
   for (int q = 0; q < rows.count; ++q) {
     const int r = rows.row[q];
