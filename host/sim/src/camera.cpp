@@ -471,34 +471,48 @@ void summarise_cells_dense(const World::State& s, int i, const Window& win, cons
   for (; k < (n + kLanes - 1) / kLanes * kLanes; ++k) dxs[k] = 1.0f;  // padding, 1 m: out
   Shadows shadows;
   shadows_of(occ, shadows);
-  // Then per row: the cells behind a wall dropped, the offset and the occluders reaching it; one
-  // kernel call for all of them, or, when only presence is asked, one per row up to the first
-  // row that answers.
-  const RowsKernels& kernels = *g_rows.load(std::memory_order_relaxed);
-  const RowsFn scan =
-      !mode.narrow_only() ? (mode.needs_narrow() ? kernels.both : kernels.omni) : kernels.narrow;
-  const bool presence = !mode.sums();
-  Lanes8 L;
-  L.ox = L.oy = L.nx = L.ny = F8{};
-  L.no = L.nn = I8{};
-  int kept = 0;
-  for (int q = 0; q < rows.count; ++q) {
+  // Then per row: the cells behind a wall dropped, the offset and the occluders reaching it (into
+  // slot `slot` of `out`; false when no cell is left).
+  const auto prepare = [&](int q, DenseRows& out, int slot) {
     const int r = rows.row[q];
     uint64_t bits = rows.bits[q];
     const uint64_t outside = bits & ~bits_of(m.inside_mask, r);
-    if (outside != 0 && (bits = drop_walled(s, i, win.c0, r, bits, outside)) == 0) continue;
+    if (outside != 0 && (bits = drop_walled(s, i, win.c0, r, bits, outside)) == 0) return false;
     const float dy = static_cast<float>(m.cell_y[r] - s.y[i]);
-    rows.bits[kept] = bits;
-    rows.dy[kept] = dy;
-    rows.near[kept] = row_occluders(occ, shadows, dy);
-    ++kept;
-    if (presence) {
-      scan(dxs, rows, kept - 1, kept, occ, shadows, c, sn, L);
+    out.bits[slot] = bits;
+    out.dy[slot] = dy;
+    out.near[slot] = row_occluders(occ, shadows, dy);
+    return true;
+  };
+  const RowsKernels& kernels = *g_rows.load(std::memory_order_relaxed);
+  const RowsFn scan =
+      !mode.narrow_only() ? (mode.needs_narrow() ? kernels.both : kernels.omni) : kernels.narrow;
+  Lanes8 L;
+  L.ox = L.oy = L.nx = L.ny = F8{};
+  L.no = L.nn = I8{};
+  if (mode.sums()) {
+    // One kernel call for all rows, in grid order (the order of the sums' terms).
+    int kept = 0;
+    for (int q = 0; q < rows.count; ++q) kept += prepare(q, rows, kept);  // kept <= q: in place
+    scan(dxs, rows, 0, kept, occ, shadows, c, sn, L);
+  } else {
+    // Presence only: one row at a time, nearest the camera's row first (the likeliest to hold a
+    // cell in range), up to the first that answers; the answer does not depend on the order.
+    const PheromoneGrid& g = m.grid;
+    const int centre = floor_int((s.y[i] - g.y0_m) / g.spacing_m + 0.5);
+    int hi = 0;
+    while (hi < rows.count && rows.row[hi] < centre) ++hi;
+    int lo = hi - 1;
+    DenseRows one;
+    while (lo >= 0 || hi < rows.count) {
+      const bool below =
+          hi >= rows.count || (lo >= 0 && centre - rows.row[lo] < rows.row[hi] - centre);
+      if (!prepare(below ? lo-- : hi++, one, 0)) continue;
+      scan(dxs, one, 0, 1, occ, shadows, c, sn, L);
       // A count is above 0 exactly when one of its lanes is.
       if ((!mode.omni || any_lane(L.no)) && (!mode.narrow || any_lane(L.nn))) break;
     }
   }
-  if (!presence) scan(dxs, rows, 0, kept, occ, shadows, c, sn, L);
   add_lanes(L, a);
 }
 #else

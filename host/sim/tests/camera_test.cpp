@@ -167,9 +167,10 @@ TEST(Camera, FastSummaryEqualsTheBlobListSummary) {
 }
 
 // With nothing asked of the omni window the scan covers only the box around the narrow sector;
-// the narrow window's sums and counts must keep their bits (dense scan: decision_making and the
+// the narrow window's sums and counts must keep their bits, and presence checks must answer as
+// the full scan's counts (dense scan: decision_making and the
 // scal_stop arenas, two mask words per row in the large one; sparse: the gate's interior wall).
-TEST(Camera, NarrowOnlyScansGiveTheNarrowWindowOfTheFullScan) {
+TEST(Camera, NarrowAndPresenceScansAgreeWithTheFullScan) {
   int compared = 0;
   for (const char* name :
        {"decision_making", "scal_stop_s_22", "scal_stop_l_22", "rendezvous_point_gate"}) {
@@ -190,14 +191,24 @@ TEST(Camera, NarrowOnlyScansGiveTheNarrowWindowOfTheFullScan) {
       }
       w.begin_step();
       const uint8_t magenta = 1u << kMagenta;
-      Needs sums{true, 0}, detect{true, 0};
+      Needs sums{true, 0}, detect{true, 0}, detect_omni{true, 0}, detect_both{true, 0};
       sums.sums_narrow = magenta;
       detect.detect_narrow = magenta;
+      detect_omni.detect_omni = magenta;
+      detect_both.detect_omni = detect_both.detect_narrow = magenta;
       for (int i = 0; i < w.robots(); ++i) {
-        rm41::Perception full{}, only{}, presence{};
+        rm41::Perception full{}, only{}, presence{}, omni{}, both{};
         w.perceive(i, Needs{}, full);
         w.perceive(i, sums, only);
         w.perceive(i, detect, presence);
+        w.perceive(i, detect_omni, omni);
+        w.perceive(i, detect_both, both);
+        // Presence scans (rows nearest the camera first) answer as the full scan's counts.
+        const int seen_omni = full.colours[kMagenta].count_omni > 0 ? 1 : 0;
+        const int seen_narrow = full.colours[kMagenta].count_narrow > 0 ? 1 : 0;
+        EXPECT_EQ(omni.colours[kMagenta].count_omni, seen_omni) << "robot " << i;
+        EXPECT_EQ(both.colours[kMagenta].count_omni, seen_omni) << "robot " << i;
+        EXPECT_EQ(both.colours[kMagenta].count_narrow, seen_narrow) << "robot " << i;
         const auto &f = full.colours[kMagenta], &o = only.colours[kMagenta];
         EXPECT_EQ(std::memcmp(&f.sum_narrow, &o.sum_narrow, sizeof f.sum_narrow), 0)
             << "robot " << i << " seed " << seed;
