@@ -96,9 +96,9 @@ void World::act(const rm41::Outputs* outputs) {
   int expiry = s.t + 1 + phe.lifetime_steps;
   for (int i = 0; i < s.n; ++i) {
     if (outputs[i].pheromone == rm41::Pheromone::kThin) {
-      pheromone_lay(s, s.x[i], s.y[i], phe.thin_radius_m, expiry);
+      pheromone_lay_robot(s, i, phe.thin_radius_m, expiry);
     } else if (outputs[i].pheromone == rm41::Pheromone::kThick) {
-      pheromone_lay(s, s.x[i], s.y[i], phe.thick_radius_m, expiry);
+      pheromone_lay_robot(s, i, phe.thick_radius_m, expiry);
     }
   }
   s.t += 1;

@@ -34,6 +34,17 @@ struct ReferencePheromone {
   std::vector<int32_t> row_min;  // per row, <= the smallest expiry of its visible cells
 };
 
+// The cells a robot laid at the previous step and where it stood: a robot that has not moved since
+// (stopped, or a stopped robot's neighbour) lays the same cells again, so only their timers are
+// restarted, without the disc test.
+constexpr int kMaxLayMemoCells = 32;  // a 0.045 m disc on the 3 cm grid covers at most 16
+struct LayMemo {
+  double x = 0, y = 0, radius = -1;
+  int32_t expiry = INT32_MIN;  // of the last lay; the memo is used when the next one is 1 later
+  int count = 0;
+  uint32_t cells[kMaxLayMemoCells];  // row * cols + col
+};
+
 struct World::State {
   std::shared_ptr<const CompiledMission> owner;
   const CompiledMission* cm = nullptr;
@@ -54,6 +65,7 @@ struct World::State {
   LitLeds lit;
 
   ReferencePheromone phe;
+  std::vector<LayMemo> lay_memo;  // per robot
 
   // Neighbours within kNeighbourM, rebuilt by begin_step: robot i's in [start[i], start[i + 1]).
   std::vector<int> nb_start, nb;
@@ -76,6 +88,8 @@ void resolve_contacts(World::State& s);
 void pheromone_init(World::State& s);
 void pheromone_expire(World::State& s, int step);
 void pheromone_lay(World::State& s, double x, double y, double radius, int expiry);
+// Robot i lays a disc of `radius` around its centre (the same cells and timers as pheromone_lay).
+void pheromone_lay_robot(World::State& s, int i, double radius, int expiry);
 bool pheromone_visible(const World::State& s, int col, int row, int step);
 void proximity(const World::State& s, int robot, bool needed, float out[rm41::kProximityCount]);
 void ground(const World::State& s, int robot, float out[rm41::kGroundCount]);

@@ -71,5 +71,34 @@ TEST(Pheromone, LayingAgainRestartsTheTimer) {
   }
 }
 
+TEST(Pheromone, ARobotLayingInPlaceKeepsItsCellsAsFreshLaysWould) {
+  // Robot 0 stands on the centre of cell (18, 26): thin on steps 1..100, thick on 101..200, then
+  // nothing; later thick on 700..709 only, after everything expired. As in LayingAgainRestarts-
+  // TheTimer, a cell last laid on step L is there after step t for t < L + 400. Centre: t < 600
+  // (L = 200) or 700 <= t < 1109 (L = 709); the thick ring cell (17, 26) the same from step 101.
+  // Robot 1, 0.15 m away, must see the thick disc exactly while it is there (the camera reads the
+  // row masks, pheromone_active the timers).
+  World w = parked(2, 120);
+  w.place({Pose{-0.015, -0.015, 0}, Pose{0.135, -0.015, M_PI}});
+  bool there = false;
+  for (int t = 1; t <= 1150; ++t) {
+    w.begin_step();
+    rm41::Perception p{};
+    w.perceive(1, Needs{}, p);
+    ASSERT_EQ(p.colours[kMagenta].count_omni > 0, there) << "step " << t;
+    rm41::Pheromone phe = rm41::Pheromone::kNone;
+    if (t <= 100) phe = rm41::Pheromone::kThin;
+    if ((t > 100 && t <= 200) || (t >= 700 && t < 710)) phe = rm41::Pheromone::kThick;
+    std::vector<rm41::Outputs> out = {test::wheels(0, 0, phe), test::wheels(0, 0)};
+    w.act(out.data());
+    const bool centre = t < 600 || (t >= 700 && t < 1109);
+    const bool ring = (t > 100 && t < 600) || (t >= 700 && t < 1109);
+    ASSERT_EQ(w.pheromone_active(18, 26), centre) << "after step " << t;
+    ASSERT_EQ(w.pheromone_active(17, 26), ring) << "after step " << t;
+    ASSERT_EQ(active_cells(w), ring ? 9 : (centre ? 1 : 0)) << "after step " << t;
+    there = ring;  // the centre cell alone lies under robot 0, hidden from robot 1
+  }
+}
+
 }  // namespace
 }  // namespace phormica::sim
