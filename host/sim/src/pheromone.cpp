@@ -3,7 +3,7 @@
 // t+401: "a timer of 400 steps that decreases every step". Laying again restarts the timer.
 //
 // This file is the seam for other models: the step loop only calls pheromone_init, _expire,
-// _lay and _visible (and the camera reads the row masks).
+// _lay_robot (tests and tools _lay) and _visible (and the camera reads the row masks).
 #include <algorithm>
 #include <cmath>
 #include <limits>
