@@ -43,6 +43,17 @@ Encoder habanero_encoder(const Grammar& g) {
   };
 }
 
+// `count` controllers sampled uniformly from the Habanero grammar with sampling seed `seed`,
+// encoded.
+std::vector<std::vector<uint8_t>> sampled_blobs(uint64_t seed, int count) {
+  const Grammar g = habanero::grammar();
+  const Encoder encoder = habanero_encoder(g);
+  Rng rng(seed);
+  std::vector<std::vector<uint8_t>> blobs;
+  for (int i = 0; i < count; ++i) blobs.push_back(encoder(sample_uniform(g, rng)));
+  return blobs;
+}
+
 void BM_DesignOverhead(benchmark::State& state) {
   const Grammar g = habanero::grammar();
   const Encoder encoder = habanero_encoder(g);
@@ -65,11 +76,7 @@ BENCHMARK(BM_DesignOverhead)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterat
 
 // The trivial evaluator alone, to subtract from the design time.
 void BM_TrivialEvaluator(benchmark::State& state) {
-  const Grammar g = habanero::grammar();
-  const Encoder encoder = habanero_encoder(g);
-  Rng rng(2);
-  std::vector<std::vector<uint8_t>> blobs;
-  for (int i = 0; i < 256; ++i) blobs.push_back(encoder(sample_uniform(g, rng)));
+  const std::vector<std::vector<uint8_t>> blobs = sampled_blobs(2, 256);
   uint64_t seed = 0;
   for (auto _ : state) {
     const auto& blob = blobs[seed % blobs.size()];
@@ -104,11 +111,7 @@ BENCHMARK(BM_FriedmanConover)->Args({5, 100})->Args({20, 20})->Args({100, 8});
 // One DECISION MAKING run each of 64 controllers sampled uniformly (design seed 5), each on its own
 // seed, twice over: the time per iteration is the mean over that fixed mix.
 void BM_SampledControllerRuns(benchmark::State& state) {
-  const Grammar g = habanero::grammar();
-  const Encoder encoder = habanero_encoder(g);
-  Rng rng(5);
-  std::vector<std::vector<uint8_t>> blobs;
-  for (int i = 0; i < 64; ++i) blobs.push_back(encoder(sample_uniform(g, rng)));
+  const std::vector<std::vector<uint8_t>> blobs = sampled_blobs(5, 64);
   const auto mission = sim::compile(sim::load_mission("decision_making"));
   size_t k = 0;
   for (auto _ : state) {

@@ -24,6 +24,15 @@ rm41::Perception sense(World& w, int robot) {
   return p;
 }
 
+// `count` thick discs (0.045 m) around points drawn uniformly in the arena's bounding box.
+void lay_at_random(World& w, uint64_t rng_seed, int count) {
+  const CompiledMission& cm = w.compiled();
+  Rng rng(rng_seed);
+  for (int k = 0; k < count; ++k) {
+    w.lay_pheromone_at(rng.uniform(cm.min_x, cm.max_x), rng.uniform(cm.min_y, cm.max_y), 0.045);
+  }
+}
+
 Mission lit_block_2(int robots) {
   return test::habanero_mission(
       robots, 10, "{\"name\": \"aggregation\"}",
@@ -133,12 +142,7 @@ TEST(Camera, FastSummaryEqualsTheBlobListSummary) {
     auto cm = test::builtin(name);
     for (uint64_t seed = 1; seed <= 20; ++seed) {
       World w(cm, seed);
-      Rng rng(seed);
-      const CompiledMission& cm_ref = w.compiled();
-      for (int k = 0; k < 60; ++k) {
-        w.lay_pheromone_at(rng.uniform(cm_ref.min_x, cm_ref.max_x),
-                           rng.uniform(cm_ref.min_y, cm_ref.max_y), 0.045);
-      }
+      lay_at_random(w, seed, 60);
       for (int i = 0; i < w.robots(); ++i) {  // and around every robot
         w.lay_pheromone_at(w.pose(i).x + 0.1, w.pose(i).y, 0.045);
       }
@@ -178,11 +182,7 @@ TEST(Camera, NarrowAndPresenceScansAgreeWithTheFullScan) {
     auto cm = test::builtin(name);
     for (uint64_t seed = 1; seed <= 20; ++seed) {
       World w(cm, seed);
-      Rng rng(seed * 104729);
-      for (int k = 0; k < 120; ++k) {
-        w.lay_pheromone_at(rng.uniform(cm->min_x, cm->max_x), rng.uniform(cm->min_y, cm->max_y),
-                           0.045);
-      }
+      lay_at_random(w, seed * 104729, 120);
       for (int i = 0; i < w.robots(); ++i) {  // and a trail ahead of every robot
         const Pose p = w.pose(i);
         for (double d = 0.06; d < 0.32; d += 0.03) {
@@ -234,11 +234,7 @@ TEST(Camera, DenseKernelsGiveTheSameBits) {
     auto cm = test::builtin(name);
     for (uint64_t seed = 1; seed <= 20; ++seed) {
       World w(cm, seed);
-      Rng rng(seed * 7919);
-      for (int k = 0; k < 150; ++k) {
-        w.lay_pheromone_at(rng.uniform(cm->min_x, cm->max_x), rng.uniform(cm->min_y, cm->max_y),
-                           0.045);
-      }
+      lay_at_random(w, seed * 7919, 150);
       w.begin_step();
       // Both windows, and one window's sums (the kernel's one-window variants).
       const uint8_t magenta = 1u << kMagenta;
